@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(screwmesh VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(SCREWMESH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SCREWMESH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/Warnings.cmake)
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+add_subdirectory(geom)
+add_subdirectory(cli)
+
+if(SCREWMESH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SCREWMESH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

@@ -1,0 +1,31 @@
+#pragma once
+// The subcommands of the screwmesh executable, registered in one table (commands.cpp).
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace screwmesh::cli {
+
+// What the command line handed to a subcommand.
+struct Invocation {
+  std::vector<std::string> inputs;  // FILE arguments; "-" is standard input
+  std::string out_dir;              // --out DIR, where the subcommand writes files
+  int jobs = 1;                     // --jobs N, for batch runs
+};
+
+// How a subcommand takes its arguments.
+enum class Arity { one_input, many_inputs, optional_inputs };
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  Arity arity;
+  bool writes_files;                 // takes --out DIR
+  int (*run)(const Invocation&);     // returns the process exit code
+};
+
+// Every subcommand, in the order --help lists them.
+std::span<const Command> commands();
+
+}  // namespace screwmesh::cli

@@ -1,0 +1,171 @@
+#include "json_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include "screwmesh/geom/input_error.h"
+
+namespace screwmesh::cli {
+
+using geom::InputError;
+using geom::Vec3;
+
+std::string child_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+std::string index_path(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+json parse_json(const std::string& text, const std::string& source) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(source, "malformed JSON at byte " + std::to_string(e.byte));
+  } catch (const json::out_of_range&) {
+    throw InputError(source, "a number is out of the range of a double");
+  }
+}
+
+json read_json_input(const std::string& file) {
+  std::stringstream buf;
+  if (file == "-") {
+    buf << std::cin.rdbuf();
+  } else {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(file, "cannot open input file");
+    buf << in.rdbuf();
+  }
+  return parse_json(buf.str(), file == "-" ? "<stdin>" : file);
+}
+
+namespace {
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+void check_keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed) {
+  if (!obj.is_object()) throw InputError(path.empty() ? "input" : path, "expected a JSON object");
+  for (const auto& [key, value] : obj.items()) {
+    if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;
+    std::string best;
+    std::size_t best_d = 3;
+    for (const char* a : allowed) {
+      const std::size_t d = edit_distance(key, a);
+      if (d < best_d) { best_d = d; best = a; }
+    }
+    throw InputError(child_path(path, key),
+                     best.empty() ? "unknown key" : "unknown key (did you mean \"" + best + "\"?)");
+  }
+}
+
+const json& require(const json& obj, const std::string& path, const char* key) {
+  if (!obj.is_object()) throw InputError(path.empty() ? "input" : path, "expected a JSON object");
+  const auto it = obj.find(key);
+  if (it == obj.end()) throw InputError(child_path(path, key), "missing");
+  return *it;
+}
+
+double read_number(const json& j, const std::string& path) {
+  if (!j.is_number()) throw InputError(path, "expected a number");
+  const double x = j.get<double>();
+  if (!std::isfinite(x)) throw InputError(path, "not a finite number");
+  return x;
+}
+
+Vec3 read_vec3(const json& j, const std::string& path) {
+  if (!j.is_array() || j.size() != 3) throw InputError(path, "expected [x, y, z]");
+  return {read_number(j[0], index_path(path, 0)), read_number(j[1], index_path(path, 1)),
+          read_number(j[2], index_path(path, 2))};
+}
+
+Vec3 read_unit_vec3(const json& j, const std::string& path) {
+  const Vec3 v = read_vec3(j, path);
+  const double n = v.norm();
+  if (n == 0.0) throw InputError(path, "zero vector where a unit direction is needed");
+  if (std::abs(n - 1.0) > kUnitTolerance) {
+    std::ostringstream msg;
+    msg << "direction is not unit (|v| = " << n << ")";
+    throw InputError(path, msg.str());
+  }
+  return v / n;
+}
+
+geom::RigidTransform read_transform(const json& j, const std::string& path) {
+  if (!j.is_array() || j.size() != 4) throw InputError(path, "expected a 4×4 row-major array");
+  geom::Mat4 m;
+  for (std::size_t r = 0; r < 4; ++r) {
+    const std::string rp = index_path(path, r);
+    if (!j[r].is_array() || j[r].size() != 4) throw InputError(rp, "expected a row of 4 numbers");
+    for (std::size_t c = 0; c < 4; ++c) m(r, c) = read_number(j[r][c], index_path(rp, c));
+  }
+  return geom::RigidTransform::from_matrix_checked(m, path, kUnitTolerance);
+}
+
+geom::Line read_line(const json& j, const std::string& path) {
+  check_keys(j, path, {"direction", "moment"});
+  const Vec3 d = read_unit_vec3(require(j, path, "direction"), child_path(path, "direction"));
+  const Vec3 m = read_vec3(require(j, path, "moment"), child_path(path, "moment"));
+  if (std::abs(d.dot(m)) > kUnitTolerance * std::max(1.0, m.norm()))
+    throw InputError(child_path(path, "moment"), "moment is not orthogonal to direction");
+  return geom::Line::from_plucker(d, m);
+}
+
+geom::FiniteScrew read_displacement(const json& j, const std::string& path) {
+  check_keys(j, path, {"direction", "point", "angle_deg", "translation"});
+  const Vec3 d = read_unit_vec3(require(j, path, "direction"), child_path(path, "direction"));
+  const Vec3 p = read_vec3(require(j, path, "point"), child_path(path, "point"));
+  const double a = read_number(require(j, path, "angle_deg"), child_path(path, "angle_deg"));
+  const double t = read_number(require(j, path, "translation"), child_path(path, "translation"));
+  return geom::FiniteScrew::from_axis(geom::Line::from_point_direction(p, d), a * M_PI / 180.0, t);
+}
+
+json to_json(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json to_json(const geom::RigidTransform& t) {
+  const geom::Mat4 m = t.matrix();
+  json rows = json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back(json::array({m(r, 0), m(r, 1), m(r, 2), m(r, 3)}));
+  return rows;
+}
+
+json to_json(const geom::Line& l) {
+  return {{"direction", to_json(l.direction)}, {"moment", to_json(l.moment)}};
+}
+
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json displacement_json(const geom::FiniteScrew& s) {
+  using geom::ScrewKind;
+  json out;
+  const bool located = s.kind == ScrewKind::screw;
+  out["kind"] = s.kind == ScrewKind::screw ? "screw"
+                : s.kind == ScrewKind::translation ? "translation" : "identity";
+  out["direction"] = s.kind == ScrewKind::identity ? json(nullptr) : to_json(s.axis);
+  out["point"] = located ? to_json(s.point) : json(nullptr);
+  out["angle_deg"] = s.angle * 180.0 / M_PI;
+  out["translation"] = s.translation;
+  out["pitch"] = number_or_null(s.pitch());
+  out["parkin_pitch"] = number_or_null(s.parkin_pitch());
+  if (s.kind == ScrewKind::identity) out["note"] = "identity displacement: no screw axis";
+  if (s.kind == ScrewKind::translation) out["note"] = "pure translation: infinite pitch, axis has no location";
+  return out;
+}
+
+}  // namespace screwmesh::cli

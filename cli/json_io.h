@@ -1,0 +1,49 @@
+#pragma once
+// Reading the contract's JSON shapes (../shared/CONTRACT.md) with errors that name the JSON path,
+// and writing them back at full double precision.
+#include <initializer_list>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "screwmesh/geom/finite_screw.h"
+
+namespace screwmesh::cli {
+
+using nlohmann::json;
+
+// Tolerance on |v| − 1 for vectors that must be unit, and on |RᵀR − I| for rotations.
+inline constexpr double kUnitTolerance = 1e-5;
+
+// "a.b", "a[2]": JSON paths for messages.
+std::string child_path(const std::string& path, const std::string& key);
+std::string index_path(const std::string& path, std::size_t i);
+
+// Parses text as JSON; a syntax error names source and byte offset.
+json parse_json(const std::string& text, const std::string& source);
+// Reads FILE ("-" for standard input) and parses it.
+json read_json_input(const std::string& file);
+
+// Refuses any key of obj not in allowed, with a did-you-mean when one is close.
+void check_keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed);
+// obj[key], refusing a missing key.
+const json& require(const json& obj, const std::string& path, const char* key);
+
+double read_number(const json& j, const std::string& path);
+geom::Vec3 read_vec3(const json& j, const std::string& path);
+// A vec3 that must be unit within kUnitTolerance (zero and non-unit refused); returned normalized.
+geom::Vec3 read_unit_vec3(const json& j, const std::string& path);
+geom::RigidTransform read_transform(const json& j, const std::string& path);
+geom::Line read_line(const json& j, const std::string& path);
+// A `displacement` (direction, point, angle_deg, translation) as a finite screw.
+geom::FiniteScrew read_displacement(const json& j, const std::string& path);
+
+json to_json(const geom::Vec3& v);
+json to_json(const geom::RigidTransform& t);
+json to_json(const geom::Line& l);
+// A number, or null when it is not finite (e.g. the pitch of a pure translation).
+json number_or_null(double x);
+// The contract's `displacement` plus "pitch", "parkin_pitch" and "kind".
+json displacement_json(const geom::FiniteScrew& s);
+
+}  // namespace screwmesh::cli

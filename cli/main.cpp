@@ -1,0 +1,67 @@
+// The screwmesh executable: parses the command line (CLI11 lives only here), dispatches to the
+// subcommand table, and maps failures to the contract's exit codes (0 ok, 2 bad input, 1 other).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "command.h"
+#include "screwmesh/geom/input_error.h"
+
+#ifndef SCREWMESH_VERSION
+#define SCREWMESH_VERSION "unknown"
+#endif
+
+namespace {
+
+int fail(int code, const std::string& what) {
+  std::cerr << "screwmesh: error: " << what << '\n';
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace screwmesh::cli;
+  CLI::App app{"screwmesh: kinematic geometry of spatial mechanisms as valid meshes and figures"};
+  app.set_version_flag("--version", std::string("screwmesh ") + SCREWMESH_VERSION);
+  app.require_subcommand(1);
+
+  struct Bound { const Command* cmd; CLI::App* sub; Invocation inv; };
+  std::vector<std::unique_ptr<Bound>> bound;
+  for (const Command& c : commands()) {
+    auto b = std::make_unique<Bound>();
+    b->cmd = &c;
+    b->sub = app.add_subcommand(std::string(c.name), std::string(c.summary));
+    auto* opt = b->sub->add_option("inputs", b->inv.inputs, "JSON input file, or - for standard input");
+    if (c.arity == Arity::one_input) opt->expected(1)->required();
+    if (c.arity == Arity::many_inputs) opt->expected(1, -1)->required();
+    if (c.arity == Arity::optional_inputs) opt->expected(0, -1);
+    if (c.writes_files) {
+      b->sub->add_option("--out", b->inv.out_dir, "output directory")->required();
+      b->sub->add_option("--jobs", b->inv.jobs, "parallel jobs")->check(CLI::PositiveNumber);
+    }
+    bound.push_back(std::move(b));
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(2, e.what());
+  }
+
+  for (auto& b : bound) {
+    if (!b->sub->parsed()) continue;
+    try {
+      return b->cmd->run(b->inv);
+    } catch (const screwmesh::geom::InputError& e) {
+      return fail(2, e.what());
+    } catch (const std::exception& e) {
+      return fail(1, e.what());
+    }
+  }
+  return fail(1, "no subcommand");
+}

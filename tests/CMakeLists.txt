@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# screwmesh_test_suite(NAME DIR LIBS...): one GoogleTest executable from every test_*.cpp in DIR.
+function(screwmesh_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_executable(${name} ${sources})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main screwmesh_warnings)
+  target_compile_definitions(${name} PRIVATE
+    SCREWMESH_EXE="$<TARGET_FILE:screwmesh>"
+    SCREWMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} screwmesh)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+screwmesh_test_suite(geom_tests geom screwmesh_geom)
+screwmesh_test_suite(cli_tests cli screwmesh_cli)

@@ -1,0 +1,87 @@
+// screwmesh screw through the executable: output shape, exit codes and error messages.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+
+namespace screwmesh::test {
+namespace {
+
+using nlohmann::json;
+
+TEST(CliScrew, QuarterTurnWithSlide) {
+  const auto r = run_cli("screw -", R"({"transform": [[0,-1,0,1],[1,0,0,-1],[0,0,1,3],[0,0,0,1]]})");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_NEAR(j["angle_deg"].get<double>(), 90.0, 1e-12);
+  EXPECT_NEAR(j["translation"].get<double>(), 3.0, 1e-15);
+  EXPECT_NEAR(j["pitch"].get<double>(), 3.0 / (M_PI / 2), 1e-14);
+  EXPECT_NEAR(j["parkin_pitch"].get<double>(), 1.5, 1e-14);
+  EXPECT_EQ(j["kind"], "screw");
+  // rotating (1,-1,.) ... the axis passes through (1, 0): R c + t = c
+  EXPECT_NEAR(j["point"][0].get<double>(), 1.0, 1e-14);
+  EXPECT_NEAR(j["point"][1].get<double>(), 0.0, 1e-14);
+}
+
+TEST(CliScrew, FromToIsRelativeDisplacement) {
+  const auto r = run_cli("screw -", R"({"from": [[1,0,0,1],[0,1,0,0],[0,0,1,0],[0,0,0,1]],
+                                        "to":   [[1,0,0,1],[0,1,0,0],[0,0,1,2],[0,0,0,1]]})");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["kind"], "translation");
+  EXPECT_TRUE(j["pitch"].is_null());
+  EXPECT_NEAR(j["translation"].get<double>(), 2.0, 1e-15);
+  EXPECT_NEAR(j["direction"][2].get<double>(), 1.0, 1e-15);
+}
+
+TEST(CliScrew, IdentitySaysSo) {
+  const auto r = run_cli("screw -", R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["kind"], "identity");
+  EXPECT_TRUE(j["direction"].is_null());
+}
+
+struct BadCase { const char* input; const char* expect; };
+
+class CliScrewBad : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliScrewBad, ExitsTwoNamingTheField) {
+  const auto r = run_cli("screw -", GetParam().input);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind("screwmesh: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(GetParam().expect), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Inputs, CliScrewBad,
+    ::testing::Values(
+        BadCase{R"({"transform": [[1,0.1,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "transform: rotation part is not orthonormal"},
+        BadCase{R"({"transform": [[-1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "transform: rotation part has determinant"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]})", "transform: last row"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,1e999],[0,0,0,1]]})", "out of the range of a double"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,"x"],[0,0,0,1]]})", "transform[2][3]: expected a number"},
+        BadCase{R"({"transform": [[1,0,0],[0,1,0],[0,0,1]]})", "transform: expected a 4×4"},
+        BadCase{R"({"transfrom": []})", "transfrom: unknown key (did you mean \"transform\"?)"},
+        BadCase{R"({"from": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "to: missing"},
+        BadCase{R"({"transform": [[1,0,0,0],)", "malformed JSON"},
+        BadCase{R"({"transform": [[1,0,0,NaN],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "malformed JSON"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return "case" + std::to_string(info.index); });
+
+TEST(CliScrew, MissingFileIsBadInput) {
+  const auto r = run_cli("screw /nonexistent/input.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/input.json"), std::string::npos);
+}
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_EQ(run_cli("--version").exit_code, 0);
+  const auto h = run_cli("--help");
+  EXPECT_EQ(h.exit_code, 0);
+  EXPECT_NE(h.out.find("screw"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace screwmesh::test

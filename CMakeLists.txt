@@ -21,7 +21,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
+# Data flows one way: geom (kinematics, then meshing) -> export, raytrace -> cli.
 add_subdirectory(geom)
+foreach(module export raytrace)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
 add_subdirectory(cli)
 
 if(SCREWMESH_BUILD_TESTS)

@@ -10,3 +10,10 @@ target_link_libraries(screwmesh_cli PUBLIC screwmesh_geom nlohmann_json::nlohman
 add_executable(screwmesh main.cpp)
 target_compile_definitions(screwmesh PRIVATE SCREWMESH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(screwmesh PRIVATE screwmesh_cli CLI11::CLI11 screwmesh_warnings)
+
+# The optional modules, once they exist, are reachable from the subcommands.
+foreach(module mesh export raytrace)
+  if(TARGET screwmesh_${module})
+    target_link_libraries(screwmesh_cli PUBLIC screwmesh_${module})
+  endif()
+endforeach()

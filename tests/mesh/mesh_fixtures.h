@@ -1,0 +1,76 @@
+#pragma once
+// Small meshes built in the tests, with known volume, orientation and topology.
+#include <cmath>
+#include <map>
+
+#include "screwmesh/geom/triangle_mesh.h"
+
+namespace screwmesh::test {
+
+using geom::TriangleMesh;
+using geom::Vec3;
+
+// The axis-aligned box [lo, lo + size], triangles counter-clockwise seen from outside.
+inline TriangleMesh box_mesh(const Vec3& lo, const Vec3& size) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.push_back(lo + Vec3((i & 1) * size.x(), (i >> 1 & 1) * size.y(), (i >> 2 & 1) * size.z()));
+  m.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                 {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return m;
+}
+
+inline TriangleMesh unit_tetrahedron() {
+  TriangleMesh m;
+  m.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  return m;
+}
+
+inline TriangleMesh inverted(TriangleMesh m) {
+  for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  return m;
+}
+
+// a and b as one mesh, without merging vertices.
+inline TriangleMesh appended(TriangleMesh a, const TriangleMesh& b) {
+  const auto base = static_cast<std::uint32_t>(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (auto t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return a;
+}
+
+// Merges vertices at identical positions.
+inline TriangleMesh welded(const TriangleMesh& m) {
+  TriangleMesh out;
+  std::map<std::array<double, 3>, std::uint32_t> index;
+  std::vector<std::uint32_t> remap(m.vertices.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    const std::array<double, 3> key{m.vertices[i].x(), m.vertices[i].y(), m.vertices[i].z()};
+    auto [it, inserted] = index.emplace(key, static_cast<std::uint32_t>(out.vertices.size()));
+    if (inserted) out.vertices.push_back(m.vertices[i]);
+    remap[i] = it->second;
+  }
+  for (auto t : m.triangles) out.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  return out;
+}
+
+// A torus of tube radius r about a circle of radius R (z axis), nu × nv quads split in two.
+inline TriangleMesh torus_mesh(double R, double r, int nu, int nv) {
+  TriangleMesh m;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
+      m.vertices.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
+                              r * std::sin(v));
+    }
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + j % nv); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+}  // namespace screwmesh::test

@@ -4,6 +4,9 @@ file(GLOB SCREWMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(REMOVE_ITEM SCREWMESH_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(screwmesh_cli STATIC ${SCREWMESH_CLI_SOURCES})
 target_include_directories(screwmesh_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(TBB REQUIRED)
+target_link_libraries(screwmesh_cli PRIVATE TBB::tbb)
+target_compile_definitions(screwmesh_cli PRIVATE SCREWMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(screwmesh_cli PUBLIC screwmesh_geom nlohmann_json::nlohmann_json
   PRIVATE screwmesh_warnings)
 

@@ -10,4 +10,9 @@ namespace screwmesh::cli {
 json compute_screw(const json& in);
 int run_screw(const Invocation& inv);
 
+// screwmesh run [SPEC...] --out DIR [--jobs N]: the main job; with no SPEC, samples/default.json.
+int run_run(const Invocation& inv);
+// The default spec: samples/default.json of the source tree the executable was built from.
+std::string default_spec_path();
+
 }  // namespace screwmesh::cli

@@ -1,0 +1,23 @@
+#pragma once
+// One job of `screwmesh run`: a spec in, every output of it staged and committed into a folder.
+#include <filesystem>
+#include <string>
+
+#include "run_spec.h"
+
+namespace screwmesh::cli {
+
+// What a finished job reports for the batch summary.
+struct JobOutcome {
+  std::string spec;                 // the spec file
+  std::filesystem::path out;        // its output folder
+  int exit_code = 0;                // 0, or the contract's code of its failure
+  std::string error;                // the one-line message of a failure
+  std::size_t outputs = 0, figures = 0;
+};
+
+// Runs spec_path into out_dir; never throws (failures are in the outcome). On failure out_dir
+// gains no file.
+JobOutcome run_job(const std::string& spec_path, const std::filesystem::path& out_dir);
+
+}  // namespace screwmesh::cli

@@ -1,0 +1,106 @@
+// screwmesh run: spec validation, all-or-nothing outputs, batches.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_runner.h"
+
+namespace screwmesh::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class CliRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("screwmesh-run-" + std::to_string(::getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  }
+  // Every file under p (staging leftovers included), relative.
+  std::vector<std::string> files_under(const fs::path& p) {
+    std::vector<std::string> v;
+    if (!fs::exists(p)) return v;
+    for (const auto& e : fs::recursive_directory_iterator(p)) v.push_back(fs::relative(e.path(), p).string());
+    return v;
+  }
+  fs::path dir;
+};
+
+const char* kScrewsTask = R"({"task": {"relative_screws": [
+  {"direction": [0, 0, 1], "point": [0, 0, 0], "angle_deg": 40, "translation": 0.8},
+  {"direction": [0.5, 0, 0.8660254037844386], "point": [0, 1, 0], "angle_deg": 70, "translation": 0.6}]}})";
+
+TEST_F(CliRun, WritesManifestAndReport) {
+  const auto spec = write("a.json", kScrewsTask);
+  const auto r = run_cli("run " + spec.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json manifest = json::parse(slurp(dir / "out" / "manifest.json"));
+  EXPECT_TRUE(manifest["outputs"].is_array());
+  EXPECT_TRUE(manifest["figures"].is_array());
+  for (const auto& o : manifest["outputs"]) EXPECT_TRUE(fs::exists(dir / "out" / o["path"].get<std::string>()));
+  const json report = json::parse(slurp(dir / "out" / "report.json"));
+  EXPECT_NEAR(report["relative_screws"]["S12"]["angle_deg"].get<double>(), 40.0, 1e-12);
+  // nothing but the outputs beside the out folder: the staging folder is gone
+  EXPECT_EQ(files_under(dir).size(), files_under(dir / "out").size() + 2 /* a.json, out */);
+}
+
+TEST_F(CliRun, UnknownKeyIsRefusedWithSuggestionAndNoOutput) {
+  const auto spec = write("bad.json", R"({"task": {"relative_screws": []}, "formts": ["stl"]})");
+  const auto r = run_cli("run " + spec.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("formts: unknown key (did you mean \"formats\"?)"), std::string::npos) << r.err;
+  EXPECT_TRUE(files_under(dir / "out").empty());
+  EXPECT_EQ(files_under(dir).size(), 1u);  // only bad.json: no staging leftovers
+}
+
+TEST_F(CliRun, BadValuesNameTheirPath) {
+  struct Case { std::string spec, expect; };
+  const std::vector<Case> cases = {
+      {R"({"task": {"relative_screws": [{"direction": [0,0,2], "point": [0,0,0], "angle_deg": 1, "translation": 0}, {}]}})",
+       "task.relative_screws[0].direction: direction is not unit"},
+      {R"({"task": {"gears": 1}})", "task: \"gears\" is not one of"},
+      {R"({"task": {"relative_screws": []}, "formats": ["fbx"]})", "formats[0]: \"fbx\" is not one of"},
+      {R"({"task": {"relative_screws": []}, "figures": [{"preset": "x", "width": 0}]})", "figures[0].width"},
+      {R"({"task": {"relative_screws": []}, "thickness_mm": -1})", "thickness_mm: must be positive"},
+  };
+  for (const auto& c : cases) {
+    const auto spec = write("s.json", c.spec);
+    const auto r = run_cli("run " + spec.string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << c.spec;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CliRun, BatchRunsEverySpecAndReportsFailures) {
+  const auto good = write("good.json", kScrewsTask);
+  const auto bad = write("bad.json", "{ not json");
+  const auto r = run_cli("run " + good.string() + " " + bad.string() + " --jobs 2 --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(fs::exists(dir / "out" / "good" / "manifest.json"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "bad"));
+  const json summary = json::parse(r.out);
+  ASSERT_EQ(summary["jobs"].size(), 2u);
+  EXPECT_TRUE(summary["jobs"][0]["ok"].get<bool>());
+  EXPECT_FALSE(summary["jobs"][1]["ok"].get<bool>());
+  EXPECT_NE(r.err.find("malformed JSON"), std::string::npos);
+}
+
+TEST_F(CliRun, NoSpecRunsTheDefaultSample) {
+  const auto r = run_cli("run --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = json::parse(slurp(dir / "out" / "report.json"));
+  EXPECT_NE(report["description"].get<std::string>().find("Tsai"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace screwmesh::test

@@ -9,6 +9,8 @@ std::span<const Command> commands() {
       {"screw", "finite screw (Chasles) of a rigid displacement", Arity::one_input, false, run_screw},
       {"run", "the main job: geometry, meshes, exports and figures from job specs", Arity::optional_inputs,
        true, run_run},
+      {"cylindroid", "the cylindroid of two screws or of a displaced line with a point", Arity::one_input,
+       false, run_cylindroid},
   };
   return table;
 }

@@ -61,6 +61,10 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 void check_keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed) {
+  check_keys(obj, path, std::span<const char* const>(allowed.begin(), allowed.size()));
+}
+
+void check_keys(const json& obj, const std::string& path, std::span<const char* const> allowed) {
   if (!obj.is_object()) throw InputError(path.empty() ? "input" : path, "expected a JSON object");
   for (const auto& [key, value] : obj.items()) {
     if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;
@@ -147,6 +151,10 @@ json to_json(const geom::RigidTransform& t) {
 
 json to_json(const geom::Line& l) {
   return {{"direction", to_json(l.direction)}, {"moment", to_json(l.moment)}};
+}
+
+json to_json(const geom::Screw& s) {
+  return {{"direction", to_json(s.axis.direction)}, {"point", to_json(s.axis.point())}, {"pitch", s.pitch}};
 }
 
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }

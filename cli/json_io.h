@@ -2,11 +2,13 @@
 // Reading the contract's JSON shapes (../shared/CONTRACT.md) with errors that name the JSON path,
 // and writing them back at full double precision.
 #include <initializer_list>
+#include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "screwmesh/geom/finite_screw.h"
+#include "screwmesh/geom/screw.h"
 
 namespace screwmesh::cli {
 
@@ -26,6 +28,7 @@ json read_json_input(const std::string& file);
 
 // Refuses any key of obj not in allowed, with a did-you-mean when one is close.
 void check_keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed);
+void check_keys(const json& obj, const std::string& path, std::span<const char* const> allowed);
 // obj[key], refusing a missing key.
 const json& require(const json& obj, const std::string& path, const char* key);
 
@@ -41,6 +44,8 @@ geom::FiniteScrew read_displacement(const json& j, const std::string& path);
 json to_json(const geom::Vec3& v);
 json to_json(const geom::RigidTransform& t);
 json to_json(const geom::Line& l);
+// The contract's `screw`: direction, point (the foot from the origin), pitch.
+json to_json(const geom::Screw& s);
 // A number, or null when it is not finite (e.g. the pitch of a pure translation).
 json number_or_null(double x);
 // The contract's `displacement` plus "pitch", "parkin_pitch" and "kind".

@@ -14,5 +14,11 @@ int run_screw(const Invocation& inv);
 int run_run(const Invocation& inv);
 // The default spec: samples/default.json of the source tree the executable was built from.
 std::string default_spec_path();
+// screwmesh cylindroid: dispatches on the input form (cmd_cylindroid.cpp).
+json compute_cylindroid(const json& in);
+int run_cylindroid(const Invocation& inv);
+// The {"line_displacement": {g1, v1, g2, v2}} form: the finite screw cylindroid (Ramahi-Tokad);
+// optional "alphas": [deg…] or "samples": N generators.
+json compute_cylindroid_of_line_displacement(const json& in);
 
 }  // namespace screwmesh::cli

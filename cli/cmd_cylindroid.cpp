@@ -1,0 +1,44 @@
+// screwmesh cylindroid: one subcommand, one input form per source of the cylindroid (CONTRACT.md).
+// The dispatch is by the key that names the source; each form checks its own keys and writes its
+// own output.
+#include <array>
+
+#include "json_command.h"
+#include "subcommands.h"
+
+namespace screwmesh::cli {
+
+namespace {
+struct CylindroidSource {
+  const char* key;                 // the top-level key that selects this input form
+  json (*compute)(const json& in);
+};
+constexpr CylindroidSource kSources[] = {
+    {"line_displacement", compute_cylindroid_of_line_displacement},
+};
+}  // namespace
+
+json compute_cylindroid(const json& in) {
+  if (!in.is_object()) throw geom::InputError("input", "expected a JSON object");
+  std::array<const char*, std::size(kSources)> keys{};
+  std::string names;
+  const CylindroidSource* found = nullptr;
+  for (std::size_t i = 0; i < std::size(kSources); ++i) {
+    keys[i] = kSources[i].key;
+    names += std::string(i ? " or " : "") + "\"" + keys[i] + "\"";
+    if (!in.contains(keys[i])) continue;
+    if (found) throw geom::InputError(keys[i], "give one of " + names + ", not both");
+    found = &kSources[i];
+  }
+  if (found) return found->compute(in);
+  try {  // a misspelt source key gets its did-you-mean; any other key is the form's business
+    check_keys(in, "", keys);
+  } catch (const geom::InputError& e) {
+    if (std::string(e.what()).find("did you mean") != std::string::npos) throw;
+  }
+  throw geom::InputError("input", "missing: give " + names);
+}
+
+int run_cylindroid(const Invocation& inv) { return run_json_command(inv, compute_cylindroid); }
+
+}  // namespace screwmesh::cli

@@ -1,0 +1,103 @@
+// screwmesh cylindroid, input {"line_displacement": {"g1", "v1", "g2", "v2"}}: the finite screw
+// cylindroid of a directed line with a point on it carried from place 1 to place 2
+// (Ramahi-Tokad), in world coordinates, with Parkin's pitch (R4 = 0).
+#include <cmath>
+#include <vector>
+
+#include "subcommands.h"
+#include "screwmesh/geom/finite_screw_cylindroid.h"
+
+namespace screwmesh::cli {
+
+namespace {
+constexpr double kDeg = 180.0 / M_PI;
+constexpr long long kMaxGenerators = 100000;
+
+// The α (radians) of the generators the input asks for: "alphas" (degrees, each in [−180, 180])
+// or "samples": N, the N generators α = −180° + 360° k / N, k = 0 … N−1 (α = ±180° is one line).
+std::vector<double> requested_alphas(const json& in) {
+  std::vector<double> out;
+  if (in.contains("alphas") && in.contains("samples"))
+    throw geom::InputError("samples", "give either \"alphas\" or \"samples\", not both");
+  if (in.contains("alphas")) {
+    const json& a = in["alphas"];
+    if (!a.is_array() || a.size() > kMaxGenerators)
+      throw geom::InputError("alphas", "expected an array of at most " + std::to_string(kMaxGenerators) +
+                                           " angles in degrees");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double deg = read_number(a[i], index_path("alphas", i));
+      if (std::abs(deg) > 180.0) throw geom::InputError(index_path("alphas", i), "outside [-180, 180] degrees");
+      out.push_back(deg / kDeg);
+    }
+  }
+  if (in.contains("samples")) {
+    const json& s = in["samples"];
+    if (!s.is_number_integer() || s.get<long long>() < 1 || s.get<long long>() > kMaxGenerators)
+      throw geom::InputError("samples", "expected an integer from 1 to " + std::to_string(kMaxGenerators));
+    const long long n = s.get<long long>();
+    for (long long k = 0; k < n; ++k) out.push_back(-M_PI + 2.0 * M_PI * static_cast<double>(k) / n);
+  }
+  return out;
+}
+
+geom::Screw generator_screw(const geom::FiniteScrewCylindroid& f, double alpha) {
+  return {f.generator(alpha), f.parkin_pitch(alpha)};
+}
+
+// A generator as a contract `screw` (Parkin pitch) and `displacement` at once.
+json generator_json(const geom::FiniteScrewCylindroid& f, double alpha) {
+  json g = to_json(generator_screw(f, alpha));
+  g["alpha_deg"] = alpha * kDeg;
+  g["angle_deg"] = f.angle(alpha) * kDeg;
+  g["translation"] = f.slide(alpha);
+  g["nodal_point"] = to_json(f.nodal_point(alpha));
+  return g;
+}
+}  // namespace
+
+json compute_cylindroid_of_line_displacement(const json& in) {
+  check_keys(in, "", {"line_displacement", "alphas", "samples"});
+  const std::string p = "line_displacement";
+  const json& ld = require(in, "", "line_displacement");
+  check_keys(ld, p, {"g1", "v1", "g2", "v2"});
+  // in order, so that the first bad field is the one named
+  const geom::Vec3 g1 = read_unit_vec3(require(ld, p, "g1"), child_path(p, "g1"));
+  const geom::Vec3 v1 = read_vec3(require(ld, p, "v1"), child_path(p, "v1"));
+  const geom::Vec3 g2 = read_unit_vec3(require(ld, p, "g2"), child_path(p, "g2"));
+  const geom::Vec3 v2 = read_vec3(require(ld, p, "v2"), child_path(p, "v2"));
+  const geom::FiniteScrewCylindroid f(g1, v1, g2, v2, p);
+  const std::vector<double> alphas = requested_alphas(in);
+
+  json out;
+  const bool pencil = !(f.half_length() > 0.0);
+  out["kind"] = pencil ? "pencil" : "cylindroid";
+  out["nodal_line"] = {{"point", to_json(f.centre())}, {"direction", to_json(f.nodal_line().direction)}};
+  const auto central = f.central_alphas();
+  const geom::Screw axis_max = generator_screw(f, central[0]), axis_min = generator_screw(f, central[1]);
+  out["principal_axes"] = json::array({to_json(axis_max), to_json(axis_min)});
+  out["principal_alphas_deg"] = json::array({central[0] * kDeg, central[1] * kDeg});
+  out["pitch_max"] = axis_max.pitch;
+  out["pitch_min"] = axis_min.pitch;
+  out["ends"] = json::array({to_json(f.end_point(0)), to_json(f.end_point(1))});
+  out["ends_alpha_deg"] = json::array({f.alpha_y1() * kDeg, f.alpha_y2() * kDeg});
+  out["ends_y"] = json::array({f.y1(), f.y2()});
+  out["y_mid"] = f.y_mid();
+  out["d"] = f.d();
+  out["h"] = f.h();
+  out["beta_deg"] = f.beta() * kDeg;
+  out["basis"] = {{"alpha_0", to_json(f.basis_alpha_0())}, {"alpha_pi", to_json(f.basis_alpha_pi())}};
+  out["sticher_frame"] = to_json(f.sticher_to_world());
+  if (pencil)
+    out["note"] = f.cos_beta() == 0.0
+                      ? "g2 = -g1: every screw is a half turn about a line through the midpoint of v1 v2 "
+                        "(a flat pencil); h is measured from the feet through that midpoint"
+                      : "every generator meets the nodal line at one point (a flat pencil)";
+  if (!alphas.empty()) {
+    json gens = json::array();
+    for (double a : alphas) gens.push_back(generator_json(f, a));
+    out["generators"] = std::move(gens);
+  }
+  return out;
+}
+
+}  // namespace screwmesh::cli

@@ -31,6 +31,19 @@ void BM_CylindroidGenerator(benchmark::State& state) {
 }
 BENCHMARK(BM_CylindroidGenerator);
 
+// The same lines on a uniform grid, sample_generators (what a mesher does), per line.
+void BM_CylindroidSampleGenerators(benchmark::State& state) {
+  const FiniteScrewCylindroid f = sample_cylindroid();
+  std::vector<Line> lines(4096);
+  for (auto _ : state) {
+    f.sample_generators(-M_PI, 2 * M_PI / 4096, lines);
+    benchmark::DoNotOptimize(lines.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * 4096);
+}
+BENCHMARK(BM_CylindroidSampleGenerators);
+
 // The full finite screw (θ, n, λ, ζ⊥) of a generator, closed form (eq. 19).
 void BM_CylindroidScrewClosedForm(benchmark::State& state) {
   const FiniteScrewCylindroid f = sample_cylindroid();

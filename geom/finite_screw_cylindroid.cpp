@@ -160,12 +160,33 @@ Vec3 FiniteScrewCylindroid::nodal_point(double alpha) const {
   return c0_ + u_of(q) * y_;
 }
 
-Line FiniteScrewCylindroid::generator(double alpha) const {
-  const Half q = half(alpha);
+Line FiniteScrewCylindroid::generator_of(double s, double c) const {
+  const Half q{s, c, s * s + sb_ * sb_ * c * c};
   const double inv = 1.0 / std::sqrt(q.dd);
   const Vec3 n = (q.c * sb_ * inv) * x_ + (q.s * inv) * z_;
   const Vec3 p = c0_ + u_of(q) * y_;
   return {n, p.cross(n)};
+}
+
+Line FiniteScrewCylindroid::generator(double alpha) const {
+  return generator_of(std::sin(0.5 * alpha), std::cos(0.5 * alpha));
+}
+
+void FiniteScrewCylindroid::sample_generators(double alpha0, double step, std::span<Line> out) const {
+  constexpr std::size_t kReseed = 32;
+  const double ds = std::sin(0.5 * step), dc = std::cos(0.5 * step);
+  double s = 0.0, c = 1.0;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (k % kReseed == 0) {
+      const double a = alpha0 + static_cast<double>(k) * step;
+      s = std::sin(0.5 * a);
+      c = std::cos(0.5 * a);
+    }
+    out[k] = generator_of(s, c);
+    const double sn = s * dc + c * ds;  // (s, c) of (α + step)/2
+    c = c * dc - s * ds;
+    s = sn;
+  }
 }
 
 Vec3 FiniteScrewCylindroid::surface_point(double alpha, double t) const {
@@ -173,8 +194,13 @@ Vec3 FiniteScrewCylindroid::surface_point(double alpha, double t) const {
 }
 
 FiniteScrew FiniteScrewCylindroid::screw(double alpha) const {
-  const Line l = generator(alpha);
-  return {l.direction, l.point(), angle(alpha), slide(alpha), ScrewKind::screw};
+  const Half q = half(alpha);
+  const double root = std::sqrt(q.dd);
+  const Vec3 n = (q.c * sb_ / root) * x_ + (q.s / root) * z_;
+  const Vec3 p = c0_ + u_of(q) * y_;
+  const double theta = 2.0 * std::atan2(root, q.c * cb_);     // as angle(α)
+  const double lambda = (hc_ * q.s - 2.0 * d_ * sb_ * q.c) / root;  // as slide(α)
+  return {n, p - p.dot(n) * n, theta, lambda, ScrewKind::screw};
 }
 
 double FiniteScrewCylindroid::parkin_pitch(double alpha) const {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "random_geometry.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
@@ -205,6 +206,21 @@ TEST(FiniteScrewCylindroid, SticherFrameOfACanonicalTaskMovedAnywhere) {
     const Vec3 o = f.world_to_sticher().apply_point(f.nodal_point(0.8));
     ASSERT_LE(std::abs(o.x()) + std::abs(o.z()), 1e-11);
     ASSERT_NEAR(o.y(), f.nodal_y(0.8), 1e-11);
+  }
+}
+
+TEST(FiniteScrewCylindroid, SampledGeneratorsEqualTheEvaluator) {
+  test::RandomGeometry rnd(61);
+  for (int i = 0; i < 20; ++i) {
+    const FiniteScrewCylindroid f(rnd.unit(), rnd.vec(10), rnd.unit(), rnd.vec(10));
+    const int n = 1001;
+    std::vector<Line> lines(n);
+    f.sample_generators(-M_PI, 2 * M_PI / (n - 1), lines);
+    for (int k = 0; k < n; ++k) {
+      const Line g = f.generator(-M_PI + 2 * M_PI * k / (n - 1));
+      ASSERT_LE((lines[k].direction - g.direction).norm(), 1e-14) << k;
+      ASSERT_LE((lines[k].moment - g.moment).norm(), 1e-13 * 10 / f.sin_beta()) << k;
+    }
   }
 }
 

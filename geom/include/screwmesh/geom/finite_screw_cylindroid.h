@@ -10,6 +10,7 @@
 // to infinity); only nearly parallel g1, g2 — where the cylindroid itself becomes infinitely
 // long — are ill conditioned, and exactly parallel ones are refused.
 #include <array>
+#include <span>
 #include <string>
 
 #include "screwmesh/geom/finite_screw.h"
@@ -77,6 +78,10 @@ class FiniteScrewCylindroid {
   Vec3 nodal_point(double alpha) const;         // world point where it meets the nodal line
   // FSC(α, t): the point at signed distance t along generator α from the nodal line.
   Vec3 surface_point(double alpha, double t) const;
+  // out[k] = generator(alpha0 + k step) for a uniform grid (the mesher's case), without one
+  // sincos per line: the half angle advances by a rotation, re-seeded every 32 steps so the
+  // error stays at a few ulps. Every α on the grid must lie in [−π, π].
+  void sample_generators(double alpha0, double step, std::span<Line> out) const;
 
   // ---- the nodal line and the extent of the surface (eqs. 21-23).
   Line nodal_line() const;           // through the centre (Ymid), along g1 − g2 (Sticher +y)
@@ -119,6 +124,7 @@ class FiniteScrewCylindroid {
   struct Half { double s, c, dd; };  // sin α/2, cos α/2, D = s² + sin²β c²
   Half half(double alpha) const;
   double u_of(const Half& q) const;  // nodal coordinate from C0 (Y − Yπ)
+  Line generator_of(double s, double c) const;
   double phi0() const;               // direction angle of the Y1 generator
 
   Vec3 g1_, v1_, g2_, v2_;

@@ -128,6 +128,14 @@ TEST(CliCylindroidLineDisplacement, AntiparallelIsAPencil) {
   EXPECT_TRUE(j.contains("note"));
 }
 
+TEST(CliCylindroidLineDisplacement, SampleFileRuns) {
+  const auto r = run_cli(std::string("cylindroid ") + SCREWMESH_SOURCE_DIR + "/samples/cylindroid_ramahi_tokad_example1.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_NEAR(j["ends_y"][1].get<double>(), 1.303544258403959, 1e-13);
+  EXPECT_EQ(j["generators"].size(), 5u);
+}
+
 struct BadCase { const char* input; const char* expect; };
 
 class CliCylindroidLineDisplacementBad : public ::testing::TestWithParam<BadCase> {};

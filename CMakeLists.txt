@@ -13,6 +13,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(SCREWMESH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SCREWMESH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SCREWMESH_BUILD_FUZZ "Build the libFuzzer target (needs clang++) and its bounded test" ON)
 
 include(cmake/Warnings.cmake)
 include(GNUInstallDirs)

@@ -66,7 +66,8 @@ void check_keys(const json& obj, const std::string& path, std::initializer_list<
 
 void check_keys(const json& obj, const std::string& path, std::span<const char* const> allowed) {
   if (!obj.is_object()) throw InputError(path.empty() ? "input" : path, "expected a JSON object");
-  for (const auto& [key, value] : obj.items()) {
+  for (const auto& item : obj.items()) {
+    const std::string& key = item.key();
     if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;
     std::string best;
     std::size_t best_d = 3;

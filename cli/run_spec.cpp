@@ -60,10 +60,16 @@ int pixels(const json& j, const std::string& path) {
 FigureSpec parse_figure(const json& j, const std::string& path, std::size_t index) {
   check_keys(j, path, {"name", "preset", "view", "width", "height", "samples", "transparent"});
   FigureSpec f;
-  f.preset = require(j, path, "preset").is_string() ? j["preset"].get<std::string>() : "";
-  if (f.preset.empty()) throw InputError(child_path(path, "preset"), "expected a preset name");
-  f.name = j.contains("name") ? j["name"].get<std::string>() : f.preset + "-" + std::to_string(index + 1);
-  if (f.name.find('/') != std::string::npos || f.name.empty() || f.name[0] == '.')
+  const json& preset = require(j, path, "preset");
+  if (!preset.is_string() || preset.get<std::string>().empty())
+    throw InputError(child_path(path, "preset"), "expected a preset name");
+  f.preset = preset.get<std::string>();
+  f.name = f.preset + "-" + std::to_string(index + 1);
+  if (j.contains("name")) {
+    if (!j["name"].is_string()) throw InputError(child_path(path, "name"), "expected a string");
+    f.name = j["name"].get<std::string>();
+  }
+  if (f.name.empty() || f.name[0] == '.' || f.name.find_first_of("/\\") != std::string::npos)
     throw InputError(child_path(path, "name"), "must be a plain file stem");
   if (j.contains("view")) f.view = one_of(j["view"], child_path(path, "view"), kViews);
   if (j.contains("width")) f.width = pixels(j["width"], child_path(path, "width"));

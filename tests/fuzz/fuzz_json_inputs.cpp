@@ -1,0 +1,39 @@
+// libFuzzer target for the JSON input readers: the first byte picks a reader ('w' screw, anything
+// else the run spec), the rest is the JSON text. Every input must either succeed or throw
+// InputError (exit 2); any other exception, crash, hang or sanitizer report is a finding.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "json_io.h"
+#include "run_spec.h"
+#include "subcommands.h"
+
+namespace {
+
+using screwmesh::cli::json;
+
+using Reader = void (*)(const json&);
+
+void read_spec(const json& j) { (void)screwmesh::cli::parse_run_spec(j); }
+void read_screw(const json& j) { (void)screwmesh::cli::compute_screw(j); }
+
+Reader pick(std::uint8_t selector) {
+  switch (selector) {
+    case 'w': return read_screw;
+    default: return read_spec;
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const Reader reader = pick(data[0]);
+  const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
+  try {
+    reader(screwmesh::cli::parse_json(text, "<fuzz>"));
+  } catch (const screwmesh::geom::InputError&) {
+  }
+  return 0;
+}

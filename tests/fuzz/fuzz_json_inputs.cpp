@@ -1,5 +1,5 @@
-// libFuzzer target for the JSON input readers: the first byte picks a reader ('w' screw, anything
-// else the run spec), the rest is the JSON text. Every input must either succeed or throw
+// libFuzzer target for the JSON input readers: the first byte picks a reader ('w' screw, 'c' cylindroid,
+// anything else the run spec), the rest is the JSON text. Every input must either succeed or throw
 // InputError (exit 2); any other exception, crash, hang or sanitizer report is a finding.
 #include <cstddef>
 #include <cstdint>
@@ -17,10 +17,12 @@ using Reader = void (*)(const json&);
 
 void read_spec(const json& j) { (void)screwmesh::cli::parse_run_spec(j); }
 void read_screw(const json& j) { (void)screwmesh::cli::compute_screw(j); }
+void read_cylindroid(const json& j) { (void)screwmesh::cli::compute_cylindroid(j); }
 
 Reader pick(std::uint8_t selector) {
   switch (selector) {
     case 'w': return read_screw;
+    case 'c': return read_cylindroid;
     default: return read_spec;
   }
 }

@@ -5,8 +5,8 @@ file(GLOB samples ${SAMPLES}/*.json)
 set(i 0)
 foreach(s ${samples})
   file(READ ${s} text)
-  # the first byte picks the reader (fuzz_json_inputs.cpp): s spec, w screw
-  foreach(selector s w)
+  # the first byte picks the reader (fuzz_json_inputs.cpp): s spec, w screw, c cylindroid
+  foreach(selector s w c)
     file(WRITE ${WORK}/corpus/seed-${i}-${selector} "${selector}${text}")
   endforeach()
   math(EXPR i "${i} + 1")

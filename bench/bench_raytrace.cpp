@@ -1,0 +1,96 @@
+// The renderer: rays per second on 2 threads, a 1920×1080 figure (4 samples a pixel, shadows,
+// ambient occlusion, lines), and the ratio of a whole render's time to the time Embree's
+// traversal alone takes on the same rays (the same rtcIntersect16/rtcOccluded16 calls, replayed
+// from a log without shading).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "ray_log.h"
+#include "screwmesh/raytrace/figure.h"
+#include "simple_meshes.h"
+
+namespace {
+
+using namespace screwmesh;
+using namespace screwmesh::raytrace;
+using geom::Vec3;
+
+// A ruled surface like a cylindroid (z = b sin 2θ on the generators through the z axis).
+geom::TriangleMesh ruled_surface(double r, double b, int nr, int nt) {
+  geom::TriangleMesh m;
+  for (int j = 0; j <= nt; ++j)
+    for (int i = 0; i <= nr; ++i) {
+      const double th = M_PI * j / nt, s = -r + 2 * r * i / nr;
+      m.vertices.emplace_back(s * std::cos(th), s * std::sin(th), b * std::sin(2 * th));
+    }
+  const auto id = [&](int i, int j) { return std::uint32_t(j * (nr + 1) + i); };
+  for (int j = 0; j < nt; ++j)
+    for (int i = 0; i < nr; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+// About 230k triangles and a few tubes: a cylindroid figure with solids beside it.
+Figure bench_figure(int width, int height) {
+  Figure f;
+  f.parts.push_back({"cylindroid", ruled_surface(2, 1, 200, 400), Vec3(0.85, 0.55, 0.2)});
+  f.parts.push_back({"sphere", test::sphere_mesh(Vec3(-3, 0, 0), 0.8, 120, 240), Vec3(0.6, 0.6, 0.6)});
+  f.parts.push_back({"box", test::box_mesh(Vec3(2.5, -1, -1), Vec3(3.5, 1, 0.5)), Vec3(0.3, 0.5, 0.8)});
+  f.lines.push_back({{Vec3(0, 0, -1.6), Vec3(0, 0, 1.6)}, Vec3(0.1, 0.1, 0.1), 0});
+  f.lines.push_back({{Vec3(-2.5, 0, 0), Vec3(2.5, 0, 0)}, Vec3(0.8, 0.1, 0.1), 0});
+  f.lines.push_back({{Vec3(0, -2.5, 0), Vec3(0, 2.5, 0)}, Vec3(0.1, 0.6, 0.1), 0});
+  f.options.width = width;
+  f.options.height = height;
+  f.options.samples_per_pixel = 4;
+  f.options.threads = 2;
+  f.options.progress = false;
+  return f;
+}
+
+void BM_RenderFigure(benchmark::State& state) {
+  const Figure f = bench_figure(int(state.range(0)), int(state.range(1)));
+  const Scene scene(f.parts, f.lines);
+  const Camera camera = frame_figure(f);
+  RenderStats stats;
+  double seconds = 0, rays = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(render(scene, camera, f.options, &stats));
+    state.SetIterationTime(stats.seconds);
+    seconds += stats.seconds;
+    rays += double(stats.rays());
+  }
+  state.counters["Mrays/s"] = rays / seconds / 1e6;
+  state.counters["rays/px"] = double(stats.rays()) / (f.options.width * f.options.height);
+}
+BENCHMARK(BM_RenderFigure)->Args({1920, 1080})->UseManualTime()->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+// Whole render ÷ traversal alone on the rays that render traced.
+void BM_RenderOverTraversal(benchmark::State& state) {
+  const Figure f = bench_figure(int(state.range(0)), int(state.range(1)));
+  const Scene scene(f.parts, f.lines);
+  const Camera camera = frame_figure(f);
+  RayLog log;
+  RenderOptions logged = f.options;
+  logged.ray_log = &log;
+  render(scene, camera, logged);
+  double render_s = 0, traverse_s = 0;
+  RenderStats stats;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(render(scene, camera, f.options, &stats));
+    render_s += stats.seconds;
+    const double t = replay(scene, log, f.options.threads);
+    traverse_s += t;
+    state.SetIterationTime(stats.seconds);
+  }
+  state.counters["ratio"] = render_s / traverse_s;
+  state.counters["traversal Mrays/s"] = double(log.rays()) * double(state.iterations()) / traverse_s / 1e6;
+  state.counters["render Mrays/s"] = double(stats.rays()) * double(state.iterations()) / render_s / 1e6;
+}
+BENCHMARK(BM_RenderOverTraversal)->Args({960, 540})->UseManualTime()->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+
+}  // namespace

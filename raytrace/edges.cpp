@@ -1,0 +1,107 @@
+// Silhouette and crease lines from the corner rays of each tile.
+#include "edges.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace screwmesh::raytrace {
+
+namespace {
+
+constexpr std::uint32_t kNothing = 0xffffffffu;
+constexpr std::uint32_t kFirstTube = 0x40000000u;
+// A neighbour further than this many pixel sizes off a corner's tangent plane lies on another
+// sheet of surface: the pair straddles a silhouette.
+constexpr float kSilhouettePixels = 2.0f;
+
+inline float dot(Vec3f a, Vec3f b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3f sub(Vec3f a, Vec3f b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3f unit(Vec3f a) {
+  const float k = 1.0f / std::sqrt(dot(a, a));
+  return {k * a.x, k * a.y, k * a.z};
+}
+
+}  // namespace
+
+EdgeDetector::EdgeDetector(const Scene::Impl& scene, const Camera& camera,
+                           const RenderOptions& options)
+    : scene_(scene),
+      camera_(camera),
+      width_(options.width),
+      height_(options.height),
+      silhouettes_(options.silhouettes),
+      creases_(options.creases),
+      cos_crease_(float(std::cos(options.crease_angle_deg * M_PI / 180.0))) {
+  const double h0 = camera.half_height_at(0.0), h1 = camera.half_height_at(1.0);
+  pixel_constant_ = float(2.0 * h0 / height_);
+  pixel_per_depth_ = float(2.0 * (h1 - h0) / height_);
+}
+
+float EdgeDetector::discontinuity(const Corner& a, const Corner& b) const {
+  if (a.id != b.id) return silhouettes_ ? 1.0f : 0.0f;
+  if (a.id == kNothing) return 0.0f;
+  if (silhouettes_) {
+    const float pixel = pixel_constant_ + pixel_per_depth_ * std::max(a.depth, b.depth);
+    const Vec3f ab = sub(b.p, a.p);
+    const float off = std::max(std::abs(dot(a.ng, ab)), std::abs(dot(b.ng, ab)));
+    if (off > kSilhouettePixels * pixel) return 1.0f;
+  }
+  // Tubes are round: their normals turn fast across a few pixels, which is not a crease.
+  if (creases_ && a.id < kFirstTube && dot(a.ns, b.ns) < cos_crease_) return 1.0f;
+  return 0.0f;
+}
+
+void EdgeDetector::tile(Tracer& tracer, int x0, int y0, int x1, int y1, float* coverage) const {
+  const int cw = x1 - x0 + 1, ch = y1 - y0 + 1, n = cw * ch;
+  std::vector<Corner> corners(static_cast<std::size_t>(n));
+  const Vec3 fwd = camera_.forward();
+  const Vec3 eye = camera_.eye();
+  for (int first = 0; first < n; first += kLanes) {
+    IntersectPacket p;
+    RTCRayHit16& rh = p.rayhit;
+    for (int i = 0; i < kLanes; ++i) {
+      const int c = first + i;
+      p.valid[i] = c < n ? -1 : 0;
+      const int cx = x0 + (c < n ? c % cw : 0), cy = y0 + (c < n ? c / cw : 0);
+      const CameraRay r = camera_.ray(2.0f * float(cx) / float(width_) - 1.0f,
+                                      1.0f - 2.0f * float(cy) / float(height_));
+      set_lane(rh, i, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
+    }
+    tracer.intersect(p, true, tracer.counts.camera);
+    for (int i = 0; i < kLanes && first + i < n; ++i) {
+      Corner& k = corners[std::size_t(first + i)];
+      if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+        k.id = kNothing;
+        continue;
+      }
+      const Vec3f d{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
+      const float t = rh.ray.tfar[i];
+      k.id = scene_.object_id(rh.hit.geomID[i], rh.hit.primID[i]);
+      k.p = {rh.ray.org_x[i] + t * d.x, rh.ray.org_y[i] + t * d.y, rh.ray.org_z[i] + t * d.z};
+      k.depth = float((Vec3(k.p.x, k.p.y, k.p.z) - eye).dot(fwd));
+      k.ng = unit({rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]});
+      if (dot(k.ng, d) > 0) k.ng = {-k.ng.x, -k.ng.y, -k.ng.z};
+      k.ns = k.ng;
+      const SceneObject& o = scene_.objects[rh.hit.geomID[i]];
+      if (!o.is_tubes) {
+        const float* cn = &o.corner_normals[9 * rh.hit.primID[i]];
+        const float u = rh.hit.u[i], v = rh.hit.v[i], w = 1.0f - u - v;
+        k.ns = unit({w * cn[0] + u * cn[3] + v * cn[6], w * cn[1] + u * cn[4] + v * cn[7],
+                     w * cn[2] + u * cn[5] + v * cn[8]});
+        if (dot(k.ns, k.ng) < 0) k.ns = {-k.ns.x, -k.ns.y, -k.ns.z};
+      }
+    }
+  }
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const Corner& c00 = corners[std::size_t((y - y0) * cw + (x - x0))];
+      const Corner& c10 = corners[std::size_t((y - y0) * cw + (x - x0) + 1)];
+      const Corner& c01 = corners[std::size_t((y - y0 + 1) * cw + (x - x0))];
+      const Corner& c11 = corners[std::size_t((y - y0 + 1) * cw + (x - x0) + 1)];
+      coverage[(y - y0) * (x1 - x0) + (x - x0)] =
+          0.5f * (discontinuity(c00, c11) + discontinuity(c10, c01));
+    }
+}
+
+}  // namespace screwmesh::raytrace

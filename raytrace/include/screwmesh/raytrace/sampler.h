@@ -1,0 +1,43 @@
+#pragma once
+// PixelSampler: the random numbers of one pixel, a pure function of (seed, pixel, sample index,
+// dimension) — so an image depends on the seed only, never on how threads share the tiles.
+// Each 2-D dimension is the R2 low-discrepancy sequence (Roberts 2018) over the sample index,
+// Cranley-Patterson rotated by a hash of (seed, pixel, dimension): stratified within a pixel,
+// uncorrelated between pixels.
+#include <cstdint>
+
+namespace screwmesh::raytrace {
+
+// A well-mixed 64-bit hash (splitmix64 finaliser).
+constexpr std::uint64_t mix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+struct Sample2 {
+  float u, v;  // in [0, 1)
+};
+
+class PixelSampler {
+ public:
+  PixelSampler() = default;
+  PixelSampler(std::uint64_t seed, int x, int y)
+      : key_(mix64(seed ^ mix64((std::uint64_t(std::uint32_t(y)) << 32) | std::uint32_t(x)))) {}
+
+  // Point `index` of the 2-D sequence `dimension`, in [0, 1)².
+  Sample2 get(std::uint32_t index, std::uint32_t dimension) const {
+    const std::uint64_t r = mix64(key_ + dimension);
+    // R2 generators 1/φ₂ and 1/φ₂² (φ₂ the plastic number) in 32-bit fixed point.
+    const std::uint32_t a = std::uint32_t(r) + index * 3242174889u;
+    const std::uint32_t b = std::uint32_t(r >> 32) + index * 2447445413u;
+    constexpr float k = 1.0f / 16777216.0f;
+    return {float(a >> 8) * k, float(b >> 8) * k};
+  }
+
+ private:
+  std::uint64_t key_ = 0;
+};
+
+}  // namespace screwmesh::raytrace

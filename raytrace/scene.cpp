@@ -1,0 +1,208 @@
+// Scene: validation, smooth corner normals, and the Embree geometries.
+#include "screwmesh/raytrace/scene.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "scene_data.h"
+#include "screwmesh/geom/input_error.h"
+
+namespace screwmesh::raytrace {
+
+RTCDevice embree_device() {
+  static RTCDevice device = [] {
+    RTCDevice d = rtcNewDevice("verbose=0");
+    if (!d) throw std::runtime_error("Embree: cannot create a device");
+    return d;
+  }();
+  return device;
+}
+
+void check_embree(const char* what) {
+  const RTCError e = rtcGetDeviceError(embree_device());
+  if (e != RTC_ERROR_NONE)
+    throw std::runtime_error(std::string("Embree: ") + what + " failed (error " +
+                             std::to_string(int(e)) + ")");
+}
+
+namespace {
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+void check_color(const Vec3& c, const std::string& field) {
+  if (!finite(c) || (c.array() < 0).any() || (c.array() > 1).any())
+    throw geom::InputError(field, "colour components must be in [0, 1]");
+}
+
+// Per-corner normals: at each corner, the angle-weighted mean of the normals of the faces
+// around the vertex that meet this corner's face at less than the smoothing angle.
+std::vector<float> corner_normals(const geom::TriangleMesh& m, double smooth_angle_deg) {
+  const std::size_t nt = m.triangles.size(), nv = m.vertices.size();
+  std::vector<Vec3> face(nt);
+  std::vector<std::array<double, 3>> angle(nt);
+  std::vector<std::uint32_t> start(nv + 1, 0), incident(3 * nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& tri = m.triangles[t];
+    const Vec3 a = m.vertices[tri[0]], b = m.vertices[tri[1]], c = m.vertices[tri[2]];
+    const Vec3 n = (b - a).cross(c - a);
+    face[t] = n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+    const Vec3 p[3] = {a, b, c};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e1 = p[(k + 1) % 3] - p[k], e2 = p[(k + 2) % 3] - p[k];
+      angle[t][k] = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+      ++start[tri[k] + 1];
+    }
+  }
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) incident[fill[m.triangles[t][k]]++] = std::uint32_t(3 * t + k);
+
+  const double cos_smooth = std::cos(smooth_angle_deg * M_PI / 180.0);
+  std::vector<float> out(9 * nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = m.triangles[t][k];
+      Vec3 n = Vec3::Zero();
+      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
+        const std::uint32_t ot = incident[i] / 3, ok = incident[i] % 3;
+        if (face[ot].dot(face[t]) >= cos_smooth) n += angle[ot][ok] * face[ot];
+      }
+      n = n.norm() > 0 ? Vec3(n.normalized()) : face[t];
+      for (int j = 0; j < 3; ++j) out[9 * t + 3 * k + j] = float(n[j]);
+    }
+  }
+  return out;
+}
+
+void validate_part(const geom::Part& part, std::size_t i) {
+  const std::string field = "parts[" + std::to_string(i) + "]";
+  check_color(part.color, field + ".color");
+  for (std::size_t v = 0; v < part.mesh.vertices.size(); ++v)
+    if (!finite(part.mesh.vertices[v]))
+      throw geom::InputError(field + ".mesh.vertices[" + std::to_string(v) + "]",
+                             "coordinates must be finite");
+  for (std::size_t t = 0; t < part.mesh.triangles.size(); ++t)
+    for (std::uint32_t idx : part.mesh.triangles[t])
+      if (idx >= part.mesh.vertices.size())
+        throw geom::InputError(field + ".mesh.triangles[" + std::to_string(t) + "]",
+                               "vertex index " + std::to_string(idx) + " out of range");
+}
+
+void validate_line(const Polyline& line, std::size_t i) {
+  const std::string field = "lines[" + std::to_string(i) + "]";
+  if (line.points.size() < 2) throw geom::InputError(field + ".points", "needs at least 2 points");
+  for (std::size_t p = 0; p < line.points.size(); ++p)
+    if (!finite(line.points[p]))
+      throw geom::InputError(field + ".points[" + std::to_string(p) + "]",
+                             "coordinates must be finite");
+  if (!std::isfinite(line.radius) || line.radius < 0)
+    throw geom::InputError(field + ".radius", "must be finite and >= 0");
+  check_color(line.color, field + ".color");
+}
+
+void add_part(Scene::Impl& s, const geom::Part& part, double smooth_angle_deg) {
+  const auto& m = part.mesh;
+  RTCGeometry g = rtcNewGeometry(embree_device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertices.size()));
+  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+    for (int j = 0; j < 3; ++j) v[3 * i + j] = float(m.vertices[i][j]);
+  auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), m.triangles.size()));
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int j = 0; j < 3; ++j) idx[3 * t + j] = m.triangles[t][j];
+  rtcCommitGeometry(g);
+  rtcAttachGeometryByID(s.scene, g, unsigned(s.objects.size()));
+  rtcReleaseGeometry(g);
+
+  SceneObject o;
+  for (int j = 0; j < 3; ++j) o.color[j] = float(part.color[j]);
+  o.corner_normals = corner_normals(m, smooth_angle_deg);
+  s.objects.push_back(std::move(o));
+  s.triangles += m.triangles.size();
+}
+
+// All polylines as one geometry of round linear curves; the flags tell Embree which segments
+// continue a neighbour so that joints are seamless and only the two ends are capped.
+void add_tubes(Scene::Impl& s, const std::vector<Polyline>& lines, double auto_radius) {
+  std::size_t nv = 0, ns = 0;
+  for (const Polyline& l : lines) nv += l.points.size(), ns += l.points.size() - 1;
+  RTCGeometry g = rtcNewGeometry(embree_device(), RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), nv));
+  auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), ns));
+  auto* flags = static_cast<std::uint8_t*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, sizeof(std::uint8_t), ns));
+  SceneObject o;
+  o.is_tubes = true;
+  std::size_t vi = 0, si = 0;
+  for (std::size_t li = 0; li < lines.size(); ++li) {
+    const Polyline& l = lines[li];
+    const float r = float(l.radius > 0 ? l.radius : auto_radius);
+    for (std::size_t p = 0; p < l.points.size(); ++p) {
+      for (int j = 0; j < 3; ++j) v[4 * (vi + p) + j] = float(l.points[p][j]);
+      v[4 * (vi + p) + 3] = r;
+    }
+    for (std::size_t p = 0; p + 1 < l.points.size(); ++p, ++si) {
+      idx[si] = std::uint32_t(vi + p);
+      flags[si] = std::uint8_t((p > 0 ? RTC_CURVE_FLAG_NEIGHBOR_LEFT : 0) |
+                               (p + 2 < l.points.size() ? RTC_CURVE_FLAG_NEIGHBOR_RIGHT : 0));
+      o.segment_line.push_back(std::uint32_t(li));
+    }
+    vi += l.points.size();
+    for (int j = 0; j < 3; ++j) o.line_colors.push_back(float(l.color[j]));
+  }
+  rtcCommitGeometry(g);
+  rtcAttachGeometryByID(s.scene, g, unsigned(s.objects.size()));
+  rtcReleaseGeometry(g);
+  s.objects.push_back(std::move(o));
+  s.segments += ns;
+}
+
+}  // namespace
+
+Scene::Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines, double smooth_angle_deg)
+    : impl_(std::make_unique<Impl>()) {
+  for (std::size_t i = 0; i < parts.size(); ++i) validate_part(parts[i], i);
+  for (std::size_t i = 0; i < lines.size(); ++i) validate_line(lines[i], i);
+  Impl& s = *impl_;
+  for (const auto& p : parts)
+    if (!p.mesh.empty())
+      for (const auto& v : p.mesh.vertices) s.bounds.extend(v);
+  for (const auto& l : lines)
+    for (const auto& p : l.points) s.bounds.extend(p);
+  const double auto_radius = 0.003 * s.bounds.diagonal();
+
+  s.scene = rtcNewScene(embree_device());
+  rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_HIGH);
+  for (const auto& p : parts) {
+    if (p.mesh.empty()) continue;
+    add_part(s, p, smooth_angle_deg);
+    s.framing.insert(s.framing.end(), p.mesh.vertices.begin(), p.mesh.vertices.end());
+  }
+  if (!lines.empty()) add_tubes(s, lines, auto_radius);
+  for (const auto& l : lines) {
+    const double r = l.radius > 0 ? l.radius : auto_radius;
+    for (const auto& p : l.points)
+      for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {-r, r}) s.framing.push_back(p + sign * Vec3::Unit(axis));
+  }
+  rtcCommitScene(s.scene);
+  check_embree("building the scene");
+  s.bounds = Bounds3{};
+  for (const auto& p : s.framing) s.bounds.extend(p);
+}
+
+Scene::~Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+
+const Bounds3& Scene::bounds() const { return impl_->bounds; }
+const std::vector<Vec3>& Scene::framing_points() const { return impl_->framing; }
+std::size_t Scene::triangle_count() const { return impl_->triangles; }
+std::size_t Scene::segment_count() const { return impl_->segments; }
+
+}  // namespace screwmesh::raytrace

@@ -1,0 +1,48 @@
+#pragma once
+// Small closed meshes for the renderer's tests: an axis-aligned box and a UV sphere, both
+// counter-clockwise seen from outside.
+#include <cmath>
+
+#include "screwmesh/geom/triangle_mesh.h"
+
+namespace screwmesh::test {
+
+inline geom::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
+  geom::TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  // Two triangles a face, outward.
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    m.triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2])});
+    m.triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[2]), std::uint32_t(f[3])});
+  }
+  return m;
+}
+
+inline geom::TriangleMesh sphere_mesh(const geom::Vec3& c, double r, int rings = 24, int sectors = 48) {
+  geom::TriangleMesh m;
+  m.vertices.push_back(c + r * geom::Vec3::UnitZ());
+  for (int i = 1; i < rings; ++i) {
+    const double th = M_PI * i / rings;
+    for (int j = 0; j < sectors; ++j) {
+      const double ph = 2 * M_PI * j / sectors;
+      m.vertices.push_back(c + r * geom::Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  }
+  m.vertices.push_back(c - r * geom::Vec3::UnitZ());
+  const auto ring = [&](int i, int j) { return std::uint32_t(1 + (i - 1) * sectors + (j % sectors)); };
+  const std::uint32_t south = std::uint32_t(m.vertices.size() - 1);
+  for (int j = 0; j < sectors; ++j) {
+    m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+    for (int i = 1; i + 1 < rings; ++i) {
+      m.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+      m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+    }
+    m.triangles.push_back({ring(rings - 1, j), south, ring(rings - 1, j + 1)});
+  }
+  return m;
+}
+
+}  // namespace screwmesh::test

@@ -28,6 +28,9 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Shading weights of the look: ambient (sky, occluded) and key (direct, shadowed).
 constexpr float kAmbient = 0.42f, kKey = 0.72f, kSpecular = 0.10f, kShininess = 48.0f;
+// Occlusion darkens the sky light to this fraction at most: deep folds stay readable, and the
+// few occlusion rays a pixel affords show less grain.
+constexpr float kOcclusionFloor = 0.3f;
 
 void set_ray(RTCRay16& r, int i, Vec3f o, Vec3f d, float tfar) {
   r.org_x[i] = o.x, r.org_y[i] = o.y, r.org_z[i] = o.z;
@@ -137,7 +140,8 @@ void Integrator::shade(Tracer& tracer, IntersectPacket& camera, const PixelSampl
       continue;
     }
     const float lit = options_.shadows && shadow.valid[i] && shadow.ray.tfar[i] < 0 ? 0.0f : 1.0f;
-    const float diffuse = kAmbient * ambient[i] + kKey * key[i] * lit;
+    const float sky = kOcclusionFloor + (1.0f - kOcclusionFloor) * ambient[i];
+    const float diffuse = kAmbient * sky + kKey * key[i] * lit;
     const float shine = kSpecular * specular[i] * lit;
     rgba[i][0] = albedo[i].x * diffuse + shine;
     rgba[i][1] = albedo[i].y * diffuse + shine;

@@ -27,7 +27,7 @@ struct RenderOptions {
   // left, in front, so that every view is lit alike.
   Vec3 light_direction = Vec3(-0.5, 0.7, 0.6);
   int ao_samples = 2;                // ambient-occlusion rays per camera sample; 0: none
-  double ao_radius = 0.12;           // occlusion distance, fraction of the scene's diagonal
+  double ao_radius = 0.06;           // occlusion distance, fraction of the scene's diagonal
 
   bool silhouettes = true;           // outlines where an object ends or overlaps another
   bool creases = true;               // lines where a surface folds by more than crease_angle

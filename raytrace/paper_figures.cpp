@@ -1,0 +1,52 @@
+// The papers' figures as presets.
+#include "screwmesh/raytrace/paper_figures.h"
+
+namespace screwmesh::raytrace {
+
+namespace {
+
+// The classical view of a cylindroid: its nodal line upright, seen from between its principal
+// axes (35° from the first) and 20° above the plane they span, so that both axes and the
+// surface's fold read at once.
+View cylindroid_view(const Vec3& nodal, const Vec3& axis_first, const Vec3& axis_second) {
+  const double az = 35.0 * M_PI / 180.0, el = 20.0 * M_PI / 180.0;
+  const Vec3 across = std::cos(az) * axis_first + std::sin(az) * axis_second;
+  return View::from(std::cos(el) * across + std::sin(el) * nodal, nodal);
+}
+
+}  // namespace
+
+geom::FiniteScrewCylindroid ramahi_tokad_example1() {
+  return geom::FiniteScrewCylindroid(Vec3(0, 0.86602, 0.5), Vec3(8, 1.73205, 1),
+                                     Vec3(0, -0.86602, 0.5), Vec3(-8, -3.4641, 2));
+}
+
+Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, geom::TriangleMesh surface,
+                            const FscRanges& ranges, int generators,
+                            const FigurePalette& palette) {
+  Figure f;
+  f.name = "ramahi-tokad-fig2";
+  if (!surface.empty()) f.parts.push_back({"cylindroid-fsc", std::move(surface), palette.surface});
+  // Tube radii relative to the figure: thin generators, bolder axes.
+  const double size = std::max(std::abs(ranges.t1 - ranges.t0), 2 * c.half_length());
+  const double thin = 0.0025 * size, bold = 0.005 * size;
+  for (int k = 0; k < generators; ++k) {
+    const double alpha =
+        ranges.alpha0 + (ranges.alpha1 - ranges.alpha0) * (k + 0.5) / std::max(generators, 1);
+    f.lines.push_back({{c.surface_point(alpha, ranges.t0), c.surface_point(alpha, ranges.t1)},
+                       palette.generator, thin});
+  }
+  // The nodal line, a little beyond the surface's ends so that it reads as a line.
+  const Vec3 e0 = c.end_point(0), e1 = c.end_point(1), over = 0.15 * (e1 - e0);
+  f.lines.push_back({{e0 - over, e1 + over}, palette.nodal_line, bold});
+  const auto central = c.central_alphas();  // largest Parkin pitch first
+  f.lines.push_back({{c.surface_point(central[0], ranges.t0), c.surface_point(central[0], ranges.t1)},
+                     palette.axis_max, bold});
+  f.lines.push_back({{c.surface_point(central[1], ranges.t0), c.surface_point(central[1], ranges.t1)},
+                     palette.axis_min, bold});
+  f.view = cylindroid_view(c.nodal_line().direction, c.direction(central[0]),
+                           c.direction(central[1]));
+  return f;
+}
+
+}  // namespace screwmesh::raytrace

@@ -1,0 +1,69 @@
+// The papers' figure presets: the right geometry in the right place.
+#include <gtest/gtest.h>
+
+#include "screwmesh/raytrace/paper_figures.h"
+
+namespace {
+
+using namespace screwmesh;
+using namespace screwmesh::raytrace;
+using geom::Vec3;
+
+// A plain grid mesh of FSC(α, t) (what the mesh module would hand over, without its checks).
+geom::TriangleMesh fsc_grid(const geom::FiniteScrewCylindroid& c, const FscRanges& r, int na, int nt) {
+  geom::TriangleMesh m;
+  for (int i = 0; i <= na; ++i)
+    for (int j = 0; j <= nt; ++j)
+      m.vertices.push_back(c.surface_point(r.alpha0 + (r.alpha1 - r.alpha0) * i / na,
+                                           r.t0 + (r.t1 - r.t0) * j / nt));
+  const auto id = [&](int i, int j) { return std::uint32_t(i * (nt + 1) + j); };
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nt; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+TEST(PaperFigures, RamahiTokadExample1HasThePrintedParameters) {
+  const auto c = ramahi_tokad_example1();
+  EXPECT_NEAR(c.d(), 8.0, 1e-4);
+  EXPECT_NEAR(c.h(), 2.0, 1e-4);
+  EXPECT_NEAR(c.beta(), M_PI / 3, 1e-5);
+}
+
+TEST(PaperFigures, RamahiTokadFigure2DrawsTheNodalLineAndPrincipalAxes) {
+  const auto c = ramahi_tokad_example1();
+  const FscRanges r;
+  Figure f = ramahi_tokad_figure2(c, fsc_grid(c, r, 120, 24), r, 16);
+  ASSERT_EQ(f.parts.size(), 1u);
+  ASSERT_EQ(f.lines.size(), 16u + 3u);
+  const geom::Line nodal = c.nodal_line();
+  const Polyline& n = f.lines[16];
+  for (const Vec3& p : n.points) EXPECT_LT(nodal.distance_to(p), 1e-9);
+  // The principal axes meet the nodal line at the centre, at right angles.
+  const Polyline &a = f.lines[17], &b = f.lines[18];
+  const geom::Line la = geom::Line::from_point_direction(a.points[0], a.points[1] - a.points[0]);
+  const geom::Line lb = geom::Line::from_point_direction(b.points[0], b.points[1] - b.points[0]);
+  EXPECT_LT(la.distance_to(c.centre()), 1e-9);
+  EXPECT_LT(lb.distance_to(c.centre()), 1e-9);
+  EXPECT_NEAR(la.direction.dot(lb.direction), 0, 1e-9);
+  EXPECT_NEAR(la.direction.dot(nodal.direction), 0, 1e-9);
+  // Every generator runs from t = −6 to 6: 12 long, and lies on the surface's generator.
+  for (int k = 0; k < 16; ++k) EXPECT_NEAR((f.lines[k].points[1] - f.lines[k].points[0]).norm(), 12, 1e-9);
+
+  f.options.width = 64;
+  f.options.height = 48;
+  f.options.threads = 2;
+  f.options.progress = false;
+  const Camera cam = frame_figure(f);
+  const Image img = render_figure(f);
+  EXPECT_EQ(img.at(0, 0)[0], 255);
+  EXPECT_EQ(img.at(63, 47)[0], 255);
+  double sx, sy, depth;
+  cam.project(c.centre(), sx, sy, depth);
+  const int x = int((sx + 1) * 32), y = int((1 - sy) * 24);
+  EXPECT_LT(img.luminance(x, y), 0.9);  // the cylindroid (or the lines on it), not background
+}
+
+}  // namespace

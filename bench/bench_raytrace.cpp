@@ -4,6 +4,8 @@
 // from a log without shading).
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
 
 #include "ray_log.h"
@@ -15,6 +17,15 @@ namespace {
 using namespace screwmesh;
 using namespace screwmesh::raytrace;
 using geom::Vec3;
+
+// CPU seconds of the process so far (all threads): on a loaded machine, CPU time / threads is
+// what the wall time of a render would be on a quiet one.
+double cpu_seconds() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 // A ruled surface like a cylindroid (z = b sin 2θ on the generators through the z axis).
 geom::TriangleMesh ruled_surface(double r, double b, int nr, int nt) {
@@ -55,14 +66,17 @@ void BM_RenderFigure(benchmark::State& state) {
   const Scene scene(f.parts, f.lines);
   const Camera camera = frame_figure(f);
   RenderStats stats;
-  double seconds = 0, rays = 0;
+  double seconds = 0, rays = 0, cpu = 0;
   for (auto _ : state) {
+    const double c0 = cpu_seconds();
     benchmark::DoNotOptimize(render(scene, camera, f.options, &stats));
+    cpu += cpu_seconds() - c0;
     state.SetIterationTime(stats.seconds);
     seconds += stats.seconds;
     rays += double(stats.rays());
   }
   state.counters["Mrays/s"] = rays / seconds / 1e6;
+  state.counters["cpu_s/frame"] = cpu / double(state.iterations());
   state.counters["rays/px"] = double(stats.rays()) / (f.options.width * f.options.height);
 }
 BENCHMARK(BM_RenderFigure)->Args({1920, 1080})->UseManualTime()->Unit(benchmark::kMillisecond)

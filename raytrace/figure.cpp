@@ -1,6 +1,8 @@
 // Figures: automatic framing, render, PNG.
 #include "screwmesh/raytrace/figure.h"
 
+#include <cstdio>
+
 #include "screwmesh/raytrace/png.h"
 
 namespace screwmesh::raytrace {
@@ -45,6 +47,22 @@ Image render_figure(const Figure& figure, RenderStats* stats) {
 
 void write_figure(const Figure& figure, const std::filesystem::path& path, RenderStats* stats) {
   write_png(render_figure(figure, stats), path);
+}
+
+std::vector<std::filesystem::path> write_sequence(const std::vector<Figure>& frames,
+                                                  const std::filesystem::path& dir,
+                                                  const std::string& stem) {
+  const Camera shared = frame_sequence(frames);
+  std::vector<std::filesystem::path> paths;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    Figure frame = frames[i];
+    if (!frame.camera) frame.camera = shared;
+    char number[32];
+    std::snprintf(number, sizeof number, "-%04zu.png", i);
+    paths.push_back(dir / (stem + number));
+    write_figure(frame, paths.back());
+  }
+  return paths;
 }
 
 }  // namespace screwmesh::raytrace

@@ -27,10 +27,16 @@ constexpr float kTwoPi = 6.2831853f;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Shading weights of the look: ambient (sky, occluded) and key (direct, shadowed).
-constexpr float kAmbient = 0.42f, kKey = 0.72f, kSpecular = 0.10f, kShininess = 48.0f;
+constexpr float kAmbient = 0.42f, kKey = 0.72f, kSpecular = 0.10f;
 // Occlusion darkens the sky light to this fraction at most: deep folds stay readable, and the
 // few occlusion rays a pixel affords show less grain.
 constexpr float kOcclusionFloor = 0.3f;
+
+// x⁴⁸, the Blinn-Phong lobe of the look, by squaring (powf is a tenth of the shading time).
+inline float shininess_lobe(float x) {
+  const float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+  return x16 * x16 * x16;
+}
 
 void set_ray(RTCRay16& r, int i, Vec3f o, Vec3f d, float tfar) {
   r.org_x[i] = o.x, r.org_y[i] = o.y, r.org_z[i] = o.z;
@@ -97,7 +103,7 @@ void Integrator::shade(Tracer& tracer, IntersectPacket& camera, const PixelSampl
     const float ndotl = dot(n, l);
     key[i] = ndotl > 0 && dot(ng, l) > 0 ? ndotl : 0.0f;
     const Vec3f h = normalize(l + -dir);  // Blinn-Phong half vector
-    specular[i] = key[i] > 0 ? std::pow(std::max(dot(n, h), 0.0f), kShininess) : 0.0f;
+    specular[i] = key[i] > 0 ? shininess_lobe(std::max(dot(n, h), 0.0f)) : 0.0f;
     if (key[i] > 0 && options_.shadows) {
       shadow.valid[i] = -1;
       set_ray(shadow.ray, i, position[i], l, kInf);

@@ -178,6 +178,9 @@ Scene::Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines, double 
 
   s.scene = rtcNewScene(embree_device());
   rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_HIGH);
+  // Watertight triangle tests: a corner ray through a shared edge must not slip between the two
+  // triangles, which would print a speck of silhouette line in the middle of a smooth surface.
+  rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
   for (const auto& p : parts) {
     if (p.mesh.empty()) continue;
     add_part(s, p, smooth_angle_deg);

@@ -1,6 +1,8 @@
 // The renderer on small images: where things are, what is lit, what is shadowed, determinism.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "screwmesh/geom/input_error.h"
@@ -140,7 +142,8 @@ TEST(Render, TransparentBackgroundHasZeroAlphaWhereNothingIs) {
   const auto [cx, cy] = pixel_of(cam, Vec3(1, 2, 3));
   EXPECT_EQ(img.at(cx, cy)[3], 255);
 
-  const auto path = std::filesystem::temp_directory_path() / "screwmesh-raytrace-alpha.png";
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("screwmesh-raytrace-alpha-" + std::to_string(::getpid()) + ".png");
   write_png(img, path);
   const Image back = read_png(path);
   std::filesystem::remove(path);
@@ -206,7 +209,8 @@ TEST(Render, BadInputNamesTheField) {
 }
 
 TEST(Png, FailedWriteLeavesNoFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "screwmesh-raytrace-png";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("screwmesh-raytrace-png-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   Image img(3, 2, false);
   for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = std::uint8_t(40 * i);
@@ -221,6 +225,41 @@ TEST(Png, FailedWriteLeavesNoFile) {
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1);  // ok.png, and no temporary left behind
+  std::filesystem::remove_all(dir);
+}
+
+// A box sliding along x past a fixed sphere: one camera for all frames, so the sphere stays on
+// its pixel while the box moves across the picture.
+TEST(Sequence, FramesShareOneCamera) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("screwmesh-raytrace-seq-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::vector<Figure> frames;
+  for (int k = 0; k < 3; ++k) {
+    Figure f;
+    f.parts.push_back({"sphere", test::sphere_mesh(Vec3(0, 0, 2), 0.5), Vec3(0.8, 0.1, 0.1)});
+    const double x = -3.0 + 3.0 * k;
+    f.parts.push_back({"box", test::box_mesh(Vec3(x - 0.5, -0.5, -0.5), Vec3(x + 0.5, 0.5, 0.5)),
+                       Vec3(0.1, 0.2, 0.8)});
+    f.view = View::front();
+    f.options = small_options();
+    frames.push_back(f);
+  }
+  const Camera cam = frame_sequence(frames);
+  const auto paths = write_sequence(frames, dir, "slide");
+  ASSERT_EQ(paths.size(), 3u);
+  EXPECT_EQ(paths[1].filename(), "slide-0001.png");
+  const auto [sx, sy] = pixel_of(cam, Vec3(0, 0, 2));
+  for (int k = 0; k < 3; ++k) {
+    const Image img = read_png(paths[std::size_t(k)]);
+    const auto s = img.at(sx, sy);
+    EXPECT_GT(s[0], s[2] + 40) << k;  // the red sphere, in every frame
+    const auto [bx, by] = pixel_of(cam, Vec3(-3.0 + 3.0 * k, 0, 0));
+    const auto b = img.at(bx, by);
+    EXPECT_GT(b[2], b[0] + 40) << k;  // the blue box where frame k has it
+    const auto [ex, ey] = pixel_of(cam, Vec3(-3.0 + 3.0 * ((k + 1) % 3), 0, 0));
+    EXPECT_EQ(img.at(ex, ey)[0], 255) << k;  // and not where another frame has it
+  }
   std::filesystem::remove_all(dir);
 }
 

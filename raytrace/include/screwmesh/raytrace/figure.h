@@ -37,4 +37,11 @@ Image render_figure(const Figure& figure, RenderStats* stats = nullptr);
 void write_figure(const Figure& figure, const std::filesystem::path& path,
                   RenderStats* stats = nullptr);
 
+// An image sequence (an animation's frames): every frame rendered through frame_sequence's
+// one camera (unless a frame brings its own) and written to dir/stem-0000.png, -0001.png, …;
+// returns the paths. Each file is written atomically; dir must exist.
+std::vector<std::filesystem::path> write_sequence(const std::vector<Figure>& frames,
+                                                  const std::filesystem::path& dir,
+                                                  const std::string& stem);
+
 }  // namespace screwmesh::raytrace

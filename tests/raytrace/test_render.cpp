@@ -186,6 +186,14 @@ TEST(Render, LinesAreDrawnAsTubes) {
   EXPECT_EQ(img.at(bx, by)[0], 255);  // below the kink: background
 }
 
+TEST(Render, EmptySceneIsAllBackground) {
+  const Scene scene({});
+  const Camera cam = frame_camera(scene.framing_points(), View::isometric(),
+                                  Projection::perspective, kW, kH);
+  const Image img = render(scene, cam, small_options());
+  for (std::size_t i = 0; i < img.rgba.size(); ++i) ASSERT_EQ(img.rgba[i], 255) << i;
+}
+
 TEST(Render, BadInputNamesTheField) {
   geom::Part bad{"part", test::box_mesh(Vec3::Zero(), Vec3::Ones()), Vec3(0.5, 0.5, 0.5)};
   bad.mesh.triangles[3][1] = 99;

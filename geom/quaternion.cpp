@@ -6,27 +6,6 @@ Quaternion Quaternion::from_axis_angle(const Vec3& axis, double angle) {
   return {std::cos(0.5 * angle), std::sin(0.5 * angle) * axis};
 }
 
-Quaternion Quaternion::from_rotation_matrix(const Mat3& r) {
-  // Shepperd: divide by the largest of 4w², 4x², 4y², 4z² so that no cancellation occurs.
-  const double tr = r.trace();
-  Quaternion q;
-  if (tr >= r(0, 0) && tr >= r(1, 1) && tr >= r(2, 2)) {
-    const double s = 2.0 * std::sqrt(1.0 + tr);
-    q = {0.25 * s, Vec3(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)) / s};
-  } else if (r(0, 0) >= r(1, 1) && r(0, 0) >= r(2, 2)) {
-    const double s = 2.0 * std::sqrt(1.0 + r(0, 0) - r(1, 1) - r(2, 2));
-    q = {(r(2, 1) - r(1, 2)) / s, Vec3(0.25 * s, (r(0, 1) + r(1, 0)) / s, (r(0, 2) + r(2, 0)) / s)};
-  } else if (r(1, 1) >= r(2, 2)) {
-    const double s = 2.0 * std::sqrt(1.0 - r(0, 0) + r(1, 1) - r(2, 2));
-    q = {(r(0, 2) - r(2, 0)) / s, Vec3((r(0, 1) + r(1, 0)) / s, 0.25 * s, (r(1, 2) + r(2, 1)) / s)};
-  } else {
-    const double s = 2.0 * std::sqrt(1.0 - r(0, 0) - r(1, 1) + r(2, 2));
-    q = {(r(1, 0) - r(0, 1)) / s, Vec3((r(0, 2) + r(2, 0)) / s, (r(1, 2) + r(2, 1)) / s, 0.25 * s)};
-  }
-  if (q.w < 0.0) q *= -1.0;
-  return q.normalized();
-}
-
 Quaternion Quaternion::inverse() const {
   const double n2 = squared_norm();
   return {w / n2, -v / n2};

@@ -67,7 +67,31 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"transfrom": []})", "transfrom: unknown key (did you mean \"transform\"?)"},
         BadCase{R"({"from": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "to: missing"},
         BadCase{R"({"transform": [[1,0,0,0],)", "malformed JSON"},
-        BadCase{R"({"transform": [[1,0,0,NaN],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "malformed JSON"}),
+        BadCase{R"({"transform": [[1,0,0,NaN],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "malformed JSON"},
+        // Inf has no JSON literal; an overflowing literal of either sign is refused by range
+        BadCase{R"({"transform": [[1,0,0,Infinity],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "malformed JSON"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,-1e400],[0,0,1,0],[0,0,0,1]]})", "out of the range of a double"},
+        // zero entries: a zero rotation part, a zero row, the all-zero matrix
+        BadCase{R"({"transform": [[0,0,0,1],[0,0,0,2],[0,0,0,3],[0,0,0,1]]})", "transform: rotation part is not orthonormal"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,0,0,0],[0,0,1,0],[0,0,0,1]]})", "transform: rotation part is not orthonormal"},
+        BadCase{R"({"transform": [[0,0,0,0],[0,0,0,0],[0,0,0,0],[0,0,0,0]]})", "transform: last row is not [0, 0, 0, 1]"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,0]]})", "transform: last row is not [0, 0, 0, 1]"},
+        // wrong shapes, named down to the row
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0],[0,0,1,0],[0,0,0,1]]})", "transform[1]: expected a row of 4 numbers"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0,0],[0,0,0,1]]})", "transform[2]: expected a row of 4 numbers"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1],[0,0,0,1]]})", "transform: expected a 4×4"},
+        BadCase{R"({"transform": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]})", "transform: expected a 4×4"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],5]})", "transform[3]: expected a row of 4 numbers"},
+        BadCase{R"({"transform": [[[1],0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "transform[0][0]: expected a number"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,null],[0,0,0,1]]})", "transform[2][3]: expected a number"},
+        BadCase{R"({"transform": []})", "transform: expected a 4×4"},
+        BadCase{R"({"transform": 1})", "transform: expected a 4×4"},
+        BadCase{R"([])", "expected a JSON object"},
+        // from/to: each named, and not together with transform
+        BadCase{R"({"from": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], "to": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "to: rotation part is not orthonormal"},
+        BadCase{R"({"from": [[1,0,0],[0,1,0],[0,0,1]], "to": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "from: expected a 4×4"},
+        BadCase{R"({"to": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "from: missing"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], "to": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "transform: give either"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return "case" + std::to_string(info.index); });
 
 TEST(CliScrew, MissingFileIsBadInput) {

@@ -2,16 +2,14 @@
 #include <gtest/gtest.h>
 
 #include "random_geometry.h"
+#include "transform_distance.h"
 #include "screwmesh/geom/dual_quaternion.h"
 #include "screwmesh/geom/finite_screw.h"
 
 namespace screwmesh::geom {
 namespace {
 
-double transform_distance(const RigidTransform& a, const RigidTransform& b) {
-  return std::max((a.rotation - b.rotation).cwiseAbs().maxCoeff(),
-                  (a.translation - b.translation).cwiseAbs().maxCoeff());
-}
+using test::transform_distance;
 
 TEST(FiniteScrew, RoundTripRandomTransforms) {
   test::RandomGeometry rnd(20261213);

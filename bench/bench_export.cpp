@@ -11,7 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "../tests/mesh/mesh_fixtures.h"
+#include "../tests/export/closed_solids.h"
 #include "screwmesh/export/write_mesh.h"
 
 namespace {
@@ -25,7 +25,7 @@ std::filesystem::path bench_dir() {
 }
 
 // A torus of 2·nu·nv triangles: nu = 500, nv = 200 gives 200k.
-Part bench_part(int nu, int nv) { return {"torus", screwmesh::test::torus_mesh(40.0, 9.0, nu, nv), Vec3(0.5, 0.5, 0.5)}; }
+Part bench_part(int nu, int nv) { return {"torus", screwmesh::test::torus(40.0, 9.0, Vec3::Zero(), nu, nv), Vec3(0.5, 0.5, 0.5)}; }
 
 // The 50-byte records of a binary STL body: normal, three corners (float32), attribute (uint16).
 std::vector<char> stl_records(const Part& part) {

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <utility>
 
-#include "../mesh/mesh_fixtures.h"  // box_mesh, torus_mesh, appended: the mesh suite's solids
+#include "simple_meshes.h"  // box_mesh (tests/support, header-only)
 #include "screwmesh/geom/triangle_mesh.h"
 
 namespace screwmesh::test {
@@ -16,15 +16,17 @@ namespace screwmesh::test {
 using geom::TriangleMesh;
 using geom::Vec3;
 
-// The mesh m moved by c.
-inline TriangleMesh translated(TriangleMesh m, const Vec3& c) {
-  for (auto& v : m.vertices) v += c;
-  return m;
-}
-
 // An axis-aligned cube of edge `size` centred at c, 12 triangles.
 inline TriangleMesh cube(double size, const Vec3& c) {
-  return box_mesh(c - Vec3::Constant(size / 2), Vec3::Constant(size));
+  return box_mesh(c - Vec3::Constant(size / 2), c + Vec3::Constant(size / 2));
+}
+
+// a and b as one mesh, without merging vertices.
+inline TriangleMesh appended(TriangleMesh a, const TriangleMesh& b) {
+  const auto base = std::uint32_t(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (auto t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return a;
 }
 
 // An icosahedron subdivided `levels` times and projected onto the sphere (20·4^levels triangles).
@@ -60,7 +62,20 @@ inline TriangleMesh icosphere(double radius, const Vec3& c, int levels) {
 
 // A torus about the z axis through c: tube radius r around a circle of radius R, nu × nv quads.
 inline TriangleMesh torus(double R, double r, const Vec3& c, int nu, int nv) {
-  return translated(torus_mesh(R, r, nu, nv), c);
+  TriangleMesh m;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = 2 * std::numbers::pi * i / nu, w = 2 * std::numbers::pi * j / nv;
+      m.vertices.push_back(c + Vec3((R + r * std::cos(w)) * std::cos(u), (R + r * std::cos(w)) * std::sin(u),
+                                    r * std::sin(w)));
+    }
+  auto id = [&](int i, int j) { return std::uint32_t((i % nu) * nv + j % nv); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
 }
 
 struct Box {

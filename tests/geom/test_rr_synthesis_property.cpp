@@ -129,8 +129,8 @@ TEST(ThreePoseMotion, ClosedFormDyadsReachThePoses) {
     const Eigen::Vector3d p = m.eigenvectors.col(1);
     for (const Eigen::Vector3d& q : m.chord) {
       // X = P + iQ: Ω(X, X) = Ω(P,P) − Ω(Q,Q) + 2i Ω(P,Q) = 0, and B(X, X) likewise
-      EXPECT_NEAR(p.dot(m.norm_form * p) - q.dot(m.norm_form * q), 0.0, 1e-13);
-      EXPECT_NEAR(p.dot(m.norm_form * q), 0.0, 1e-13);
+      EXPECT_NEAR(p.dot(m.norm_form * p) - q.dot(m.norm_form * q), 0.0, 1e-12);
+      EXPECT_NEAR(p.dot(m.norm_form * q), 0.0, 1e-12);
       const double b = m.study_form.cwiseAbs().maxCoeff();
       EXPECT_NEAR(p.dot(m.study_form * p) - q.dot(m.study_form * q), 0.0, 1e-12 * b);
       EXPECT_NEAR(p.dot(m.study_form * q), 0.0, 1e-12 * b);

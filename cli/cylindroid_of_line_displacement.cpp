@@ -55,17 +55,20 @@ json generator_json(const geom::FiniteScrewCylindroid& f, double alpha) {
 }
 }  // namespace
 
-json compute_cylindroid_of_line_displacement(const json& in) {
-  check_keys(in, "", {"line_displacement", "alphas", "samples"});
-  const std::string p = "line_displacement";
-  const json& ld = require(in, "", "line_displacement");
+geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::string& p, double scale) {
   check_keys(ld, p, {"g1", "v1", "g2", "v2"});
   // in order, so that the first bad field is the one named
   const geom::Vec3 g1 = read_unit_vec3(require(ld, p, "g1"), child_path(p, "g1"));
   const geom::Vec3 v1 = read_vec3(require(ld, p, "v1"), child_path(p, "v1"));
   const geom::Vec3 g2 = read_unit_vec3(require(ld, p, "g2"), child_path(p, "g2"));
   const geom::Vec3 v2 = read_vec3(require(ld, p, "v2"), child_path(p, "v2"));
-  const geom::FiniteScrewCylindroid f(g1, v1, g2, v2, p);
+  return geom::FiniteScrewCylindroid(g1, scale * v1, g2, scale * v2, p);
+}
+
+json compute_cylindroid_of_line_displacement(const json& in) {
+  check_keys(in, "", {"line_displacement", "alphas", "samples"});
+  const geom::FiniteScrewCylindroid f =
+      read_line_displacement(require(in, "", "line_displacement"), "line_displacement");
   const std::vector<double> alphas = requested_alphas(in);
 
   json out;

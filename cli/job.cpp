@@ -1,20 +1,108 @@
 #include "job.h"
 
+#include <sstream>
+
 #include "model.h"
-#include "staging_dir.h"
+#include "screwmesh/export/mesh_format.h"
+#include "screwmesh/export/write_mesh.h"
+#include "screwmesh/export/write_part_files.h"
 #include "screwmesh/geom/input_error.h"
+#include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/raytrace/figure.h"
+#include "staging_dir.h"
 
 namespace screwmesh::cli {
 
+namespace fs = std::filesystem;
+
 namespace {
 
+// A solid the tool made fails the validity check: an error (exit 3), never a warning.
+struct InvalidMeshError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void require_valid(const geom::Part& part) {
+  const mesh::MeshValidity v = mesh::check_mesh(part.mesh);
+  if (v.closed && v.manifold && v.outward && !v.self_intersecting && v.volume > 0.0 && v.degenerate_faces == 0)
+    return;
+  std::ostringstream why;
+  why << "part " << part.name << ": invalid mesh (closed " << v.closed << ", manifold " << v.manifold
+      << ", outward " << v.outward << ", self-intersecting " << v.self_intersecting << ", volume "
+      << v.volume << ")";
+  throw InvalidMeshError(why.str());
+}
+
+std::vector<io::MeshFormat> formats_of(const RunSpec& spec) {
+  std::vector<io::MeshFormat> out;
+  for (const std::string& f : spec.formats) out.push_back(*io::parse_format(f));
+  return out;
+}
+
+json output_row(const fs::path& root, const fs::path& path, const std::string& part,
+                io::MeshFormat f, std::size_t triangles) {
+  return {{"path", fs::relative(path, root).string()}, {"part", part},
+          {"format", std::string(io::format_name(f))}, {"triangles", triangles}, {"valid", true}};
+}
+
+// Every solid checked, then written in every format; rows for the manifest.
+json export_stage(const RunSpec& spec, const Model& model, const fs::path& root) {
+  for (const geom::Part& p : model.parts) require_valid(p);
+  for (const geom::Part& p : model.assembly) require_valid(p);
+  const auto formats = formats_of(spec);
+  io::AtomicOutput out;
+  json rows = json::array();
+  for (const auto& w : io::write_part_files(model.parts, root, formats, "", out))
+    rows.push_back(output_row(root, w.path, w.part, w.format, w.triangles));
+  if (!model.assembly.empty()) {
+    for (const io::MeshFormat f : formats) {
+      const fs::path path = root / io::file_name("assembly", f);
+      rows.push_back(output_row(root, path, "assembly", f, io::write_mesh(model.assembly, path, f, out)));
+    }
+  }
+  out.commit();
+  return rows;
+}
+
+// The scene a preset shows: one the geometry stage made, or "parts" (every solid).
+raytrace::Figure scene_for(const FigureSpec& f, const Model& model) {
+  if (const auto it = model.scenes.find(f.preset); it != model.scenes.end()) return it->second;
+  if (f.preset == "parts") {
+    raytrace::Figure fig;
+    fig.parts = model.parts;
+    fig.parts.insert(fig.parts.end(), model.assembly.begin(), model.assembly.end());
+    return fig;
+  }
+  std::string known = "parts";
+  for (const auto& [name, scene] : model.scenes) known += ", " + name;
+  throw geom::InputError("figures: preset", "\"" + f.preset + "\" is not one of " + known);
+}
+
+json figure_stage(const RunSpec& spec, const Model& model, const fs::path& root) {
+  json rows = json::array();
+  for (const FigureSpec& f : spec.figures) {
+    raytrace::Figure fig = scene_for(f, model);
+    fig.view = raytrace::View::named(f.view);
+    fig.options.width = f.width;
+    fig.options.height = f.height;
+    fig.options.samples_per_pixel = f.samples;
+    fig.options.background = f.transparent ? raytrace::Background::transparent : raytrace::Background::white;
+    const fs::path path = root / "figures" / (f.name + ".png");
+    fs::create_directories(path.parent_path());
+    raytrace::write_figure(fig, path);
+    rows.push_back({{"path", fs::relative(path, root).string()}, {"width", f.width}, {"height", f.height}});
+  }
+  return rows;
+}
+
 // spec → model → files, all staged; the manifest lists what was written (CONTRACT.md).
-JobOutcome run_stages(const std::string& spec_path, const std::filesystem::path& out_dir) {
+JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir) {
   JobOutcome o{spec_path, out_dir, 0, "", 0, 0};
   const RunSpec spec = parse_run_spec(read_json_input(spec_path));
   const Model model = build_model(spec);
   StagingDir staging(out_dir);
-  json manifest = {{"outputs", json::array()}, {"figures", json::array()}};
+  const json manifest = {{"outputs", export_stage(spec, model, staging.root())},
+                         {"figures", figure_stage(spec, model, staging.root())}};
   staging.write_text("report.json", model.report.dump(2) + "\n");
   staging.write_text("manifest.json", manifest.dump(2) + "\n");
   staging.commit();
@@ -25,11 +113,13 @@ JobOutcome run_stages(const std::string& spec_path, const std::filesystem::path&
 
 }  // namespace
 
-JobOutcome run_job(const std::string& spec_path, const std::filesystem::path& out_dir) {
+JobOutcome run_job(const std::string& spec_path, const fs::path& out_dir) {
   try {
     return run_stages(spec_path, out_dir);
   } catch (const geom::InputError& e) {
     return {spec_path, out_dir, 2, e.what(), 0, 0};
+  } catch (const InvalidMeshError& e) {
+    return {spec_path, out_dir, 3, e.what(), 0, 0};
   } catch (const std::exception& e) {
     return {spec_path, out_dir, 1, e.what(), 0, 0};
   }

@@ -1,20 +1,36 @@
 #pragma once
 // Model: what the geometry stage of a job computes from the spec's task — the numbers of the
-// report and the solids to export and draw.
+// report, the solids to export, and the scenes its figures can show.
+#include <map>
+#include <string>
 #include <vector>
 
 #include "json_io.h"
 #include "run_spec.h"
 #include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/raytrace/figure.h"
 
 namespace screwmesh::cli {
 
 struct Model {
-  json report;                    // the exact numbers (report.json)
-  std::vector<geom::Part> parts;  // the solids, in millimetres
+  json report;                    // the exact numbers (report.json), in the input's unit
+  std::vector<geom::Part> parts;  // the solids, in millimetres, each checked and exported alone
+  std::vector<geom::Part> assembly;  // when not empty: parts checked and exported together as "assembly"
+  double scale_mm = 1.0;          // millimetres per input length unit
+  // Figure scenes by preset name: geometry, lines and view; the job adds size and look.
+  std::map<std::string, raytrace::Figure> scenes;
 };
 
-// The geometry stage: task → numbers and solids. Throws InputError for a bad task.
+// The geometry stage: task → numbers, solids and scenes. Throws InputError for a bad task.
 Model build_model(const RunSpec& spec);
+
+// The stage for the cylindroid tasks (line_displacement, screws).
+Model build_cylindroid_model(const RunSpec& spec);
+// The stage for the three-position tasks (positions, relative_screws).
+Model build_synthesis_model(const RunSpec& spec);
+
+// The scale (mm per input unit) that makes a model of the given extent (input units) about
+// 120 mm across, unless the spec sets scale_mm.
+double model_scale(const RunSpec& spec, double extent);
 
 }  // namespace screwmesh::cli

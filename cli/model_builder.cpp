@@ -1,41 +1,28 @@
-// The geometry stage of `screwmesh run`: from the spec's task to the report and the solids.
+// The geometry stage of `screwmesh run`: dispatch on the task kind.
+#include <cmath>
+
 #include "model.h"
 #include "subcommands.h"
 
 namespace screwmesh::cli {
 
-namespace {
-
-// The relative screws S12, S13 of a three-position task (world frame, D_1i = P_i P_1⁻¹).
-json relative_screws_report(const RunSpec& spec) {
-  std::vector<geom::FiniteScrew> screws;
-  if (spec.task_kind == "positions") {
-    if (!spec.task.is_array() || spec.task.size() != 3)
-      throw geom::InputError("task.positions", "expected three transforms");
-    const auto p1 = read_transform(spec.task[0], "task.positions[0]");
-    for (std::size_t i = 1; i < 3; ++i)
-      screws.push_back(geom::FiniteScrew::from_transform(
-          read_transform(spec.task[i], index_path("task.positions", i)) * p1.inverse()));
-  } else {
-    if (!spec.task.is_array() || spec.task.size() != 2)
-      throw geom::InputError("task.relative_screws", "expected two displacements");
-    for (std::size_t i = 0; i < 2; ++i)
-      screws.push_back(read_displacement(spec.task[i], index_path("task.relative_screws", i)));
-  }
-  return {{"S12", displacement_json(screws[0])}, {"S13", displacement_json(screws[1])}};
+double model_scale(const RunSpec& spec, double extent) {
+  if (spec.scale_mm > 0.0) return spec.scale_mm;
+  if (!(extent > 0.0) || !std::isfinite(extent)) return 10.0;
+  // a round number: 1, 2 or 5 times a power of ten
+  const double raw = 120.0 / extent;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / p;
+  return p * (m < 2.0 ? 1.0 : m < 5.0 ? 2.0 : 5.0);
 }
 
-}  // namespace
-
 Model build_model(const RunSpec& spec) {
-  Model m;
+  Model m = spec.task_kind == "line_displacement" || spec.task_kind == "screws"
+                ? build_cylindroid_model(spec)
+                : build_synthesis_model(spec);
   m.report["task_kind"] = spec.task_kind;
+  m.report["scale_mm"] = m.scale_mm;
   if (!spec.description.empty()) m.report["description"] = spec.description;
-  if (spec.task_kind == "positions" || spec.task_kind == "relative_screws") {
-    m.report["relative_screws"] = relative_screws_report(spec);
-  } else {
-    throw geom::InputError("task." + spec.task_kind, "this task kind is not supported yet");
-  }
   return m;
 }
 

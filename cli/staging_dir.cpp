@@ -3,6 +3,7 @@
 #include <fstream>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 namespace screwmesh::cli {
 
@@ -21,28 +22,23 @@ StagingDir::~StagingDir() {
   fs::remove_all(tmp_, ec);
 }
 
-fs::path StagingDir::stage(const std::string& relative) {
+void StagingDir::write_text(const std::string& relative, const std::string& text) {
   const fs::path p = tmp_ / relative;
   fs::create_directories(p.parent_path());
-  files_.push_back(relative);
-  return p;
-}
-
-void StagingDir::write_text(const std::string& relative, const std::string& text) {
-  const fs::path p = stage(relative);
   std::ofstream out(p, std::ios::binary);
   out << text;
   if (!out.flush()) throw std::runtime_error("cannot write " + (dest_ / relative).string());
 }
 
 void StagingDir::commit() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(tmp_))
+    if (e.is_regular_file()) files.push_back(fs::relative(e.path(), tmp_));
   fs::create_directories(dest_);
-  for (const std::string& rel : files_) {
-    const fs::path target = dest_ / rel;
-    fs::create_directories(target.parent_path());
-    fs::rename(tmp_ / rel, target);  // same file system: atomic per file
+  for (const fs::path& rel : files) {
+    fs::create_directories((dest_ / rel).parent_path());
+    fs::rename(tmp_ / rel, dest_ / rel);
   }
-  committed_ = true;
   fs::remove_all(tmp_);
 }
 

@@ -2,6 +2,7 @@
 // Entry points of the subcommands; commands.cpp lists them in one table.
 #include "command.h"
 #include "json_io.h"
+#include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/geom/input_error.h"
 
 namespace screwmesh::cli {
@@ -20,5 +21,7 @@ int run_cylindroid(const Invocation& inv);
 // The {"line_displacement": {g1, v1, g2, v2}} form: the finite screw cylindroid (Ramahi-Tokad);
 // optional "alphas": [deg…] or "samples": N generators.
 json compute_cylindroid_of_line_displacement(const json& in);
+// The {"g1", "v1", "g2", "v2"} object at path as a finite screw cylindroid, lengths times scale.
+geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::string& path, double scale = 1.0);
 
 }  // namespace screwmesh::cli

@@ -1,0 +1,70 @@
+// The geometry stage for the cylindroid tasks: the numbers of `screwmesh cylindroid`, the
+// printable solid and the string model of the surface, and the figure of Ramahi-Tokad Fig. 2.
+#include <algorithm>
+#include <cmath>
+
+#include "model.h"
+#include "screwmesh/mesh/conoid_solid.h"
+#include "screwmesh/mesh/conoid_string_model.h"
+#include "screwmesh/mesh/cylindroid_surface.h"
+#include "screwmesh/mesh/ruled_surface_mesh.h"
+#include "screwmesh/raytrace/paper_figures.h"
+#include "subcommands.h"
+
+namespace screwmesh::cli {
+
+namespace {
+
+// Generators reach this many half nodal lengths either side of the nodal line (Ramahi-Tokad
+// Fig. 2: t ∈ [−6, 6] for a half length of 2.31).
+constexpr double kReach = 2.6;
+const geom::Vec3 kSurfaceColor(0.80, 0.56, 0.28);
+const geom::Vec3 kStringColor(0.35, 0.45, 0.60);
+
+// The solids of a ruled surface about its nodal line, as the spec asks for them.
+void add_surface_solids(const RunSpec& spec, const mesh::RuledSurface& s, const geom::Line& nodal, Model& m) {
+  for (const std::string& solid : spec.solids) {
+    if (solid == "cylindroid") {
+      mesh::SolidOptions o;
+      o.thickness = spec.thickness_mm;
+      o.chordal_error = spec.chordal_error_mm;
+      m.parts.push_back({"cylindroid", mesh::conoid_solid(s, nodal, o), kSurfaceColor});
+    } else if (solid == "cylindroid-strings") {
+      mesh::StringModelOptions o;
+      o.rod_radius = std::max(0.5 * spec.thickness_mm, 0.4);
+      o.chordal_error = spec.chordal_error_mm;
+      m.parts.push_back({"cylindroid-strings", mesh::conoid_string_model(s, nodal, o), kStringColor});
+    } else {
+      throw geom::InputError("solids", "\"" + solid + "\" needs a three-position task");
+    }
+  }
+}
+
+Model line_displacement_model(const RunSpec& spec) {
+  Model m;
+  const std::string path = "task.line_displacement";
+  m.report["cylindroid"] = compute_cylindroid(json{{"line_displacement", spec.task}});
+  const geom::FiniteScrewCylindroid unit = read_line_displacement(spec.task, path);
+  const double reach = kReach * std::max(unit.half_length(), 1e-3 * (unit.v1() - unit.v2()).norm());
+  m.scale_mm = model_scale(spec, 2.0 * reach);
+  const geom::FiniteScrewCylindroid c = read_line_displacement(spec.task, path, m.scale_mm);
+  const double t = reach * m.scale_mm;
+  const mesh::RuledSurface s = mesh::finite_screw_cylindroid_surface(c, -M_PI, M_PI, -t, t);
+  add_surface_solids(spec, s, c.nodal_line(), m);
+  // Figure 2 of Ramahi-Tokad: π − 0.001 ≥ α ≥ −π + 0.001
+  const raytrace::FscRanges ranges{-M_PI + 0.001, M_PI - 0.001, -t, t};
+  const mesh::RuledSurface shown =
+      mesh::finite_screw_cylindroid_surface(c, ranges.alpha0, ranges.alpha1, ranges.t0, ranges.t1);
+  m.scenes["cylindroid"] =
+      raytrace::ramahi_tokad_figure2(c, mesh::ruled_surface_mesh(shown, spec.chordal_error_mm), ranges);
+  return m;
+}
+
+}  // namespace
+
+Model build_cylindroid_model(const RunSpec& spec) {
+  if (spec.task_kind == "line_displacement") return line_displacement_model(spec);
+  throw geom::InputError("task.screws", "the two-screw cylindroid is not wired into run yet");
+}
+
+}  // namespace screwmesh::cli

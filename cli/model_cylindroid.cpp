@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model.h"
+#include "screwmesh/geom/two_screw_cylindroid.h"
 #include "screwmesh/mesh/conoid_solid.h"
 #include "screwmesh/mesh/conoid_string_model.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
@@ -60,11 +61,35 @@ Model line_displacement_model(const RunSpec& spec) {
   return m;
 }
 
+// The cylindroid spanned by two screws (Perez Gracia ch. 3) in its canonical form z = A sin 2θ.
+Model screws_model(const RunSpec& spec) {
+  Model m;
+  m.report["cylindroid"] = compute_cylindroid(json{{"screws", spec.task}});
+  if (!spec.task.is_array() || spec.task.size() != 2) throw geom::InputError("task.screws", "expected two screws");
+  const auto c = geom::TwoScrewCylindroid::from_screws(read_screw(spec.task[0], "task.screws[0]"),
+                                                       read_screw(spec.task[1], "task.screws[1]"));
+  const double reach = kReach * std::max(c.amplitude, 1e-3 * std::max(1.0, (c.foot_a - c.foot_b).norm()));
+  m.scale_mm = model_scale(spec, 2.0 * reach);
+  const geom::RigidTransform frame{c.principal_frame.rotation, m.scale_mm * c.principal_frame.translation};
+  const double t = reach * m.scale_mm;
+  const mesh::RuledSurface s = mesh::cylindroid_surface(frame, m.scale_mm * c.amplitude, -0.5 * M_PI, 0.5 * M_PI, -t, t);
+  add_surface_solids(spec, s, mesh::cylindroid_nodal_line(frame), m);
+  raytrace::Figure fig;
+  fig.parts = {{"cylindroid", mesh::ruled_surface_mesh(s, spec.chordal_error_mm), kSurfaceColor}};
+  const geom::Vec3 centre = frame.translation;
+  const raytrace::FigurePalette palette;
+  fig.lines = {{{centre - t * c.max_axis_direction(), centre + t * c.max_axis_direction()}, palette.axis_max, 0.0},
+               {{centre - t * c.min_axis_direction(), centre + t * c.min_axis_direction()}, palette.axis_min, 0.0},
+               {{centre - t * c.nodal_direction(), centre + t * c.nodal_direction()}, palette.nodal_line, 0.0}};
+  m.scenes["cylindroid"] = fig;
+  return m;
+}
+
 }  // namespace
 
 Model build_cylindroid_model(const RunSpec& spec) {
   if (spec.task_kind == "line_displacement") return line_displacement_model(spec);
-  throw geom::InputError("task.screws", "the two-screw cylindroid is not wired into run yet");
+  return screws_model(spec);
 }
 
 }  // namespace screwmesh::cli

@@ -15,6 +15,7 @@ struct CylindroidSource {
 };
 constexpr CylindroidSource kSources[] = {
     {"line_displacement", compute_cylindroid_of_line_displacement},
+    {"screws", compute_cylindroid_of_screws},
 };
 }  // namespace
 

@@ -132,6 +132,13 @@ geom::Line read_line(const json& j, const std::string& path) {
   return geom::Line::from_plucker(d, m);
 }
 
+geom::Screw read_screw(const json& j, const std::string& path) {
+  check_keys(j, path, {"direction", "point", "pitch"});
+  const Vec3 d = read_unit_vec3(require(j, path, "direction"), child_path(path, "direction"));
+  const Vec3 p = read_vec3(require(j, path, "point"), child_path(path, "point"));
+  return geom::Screw::from_point_direction(p, d, read_number(require(j, path, "pitch"), child_path(path, "pitch")));
+}
+
 geom::FiniteScrew read_displacement(const json& j, const std::string& path) {
   check_keys(j, path, {"direction", "point", "angle_deg", "translation"});
   const Vec3 d = read_unit_vec3(require(j, path, "direction"), child_path(path, "direction"));

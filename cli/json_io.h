@@ -38,6 +38,8 @@ geom::Vec3 read_vec3(const json& j, const std::string& path);
 geom::Vec3 read_unit_vec3(const json& j, const std::string& path);
 geom::RigidTransform read_transform(const json& j, const std::string& path);
 geom::Line read_line(const json& j, const std::string& path);
+// A `screw` (direction, point, pitch); point may be any point of the axis.
+geom::Screw read_screw(const json& j, const std::string& path);
 // A `displacement` (direction, point, angle_deg, translation) as a finite screw.
 geom::FiniteScrew read_displacement(const json& j, const std::string& path);
 

@@ -20,5 +20,7 @@ int run_cylindroid(const Invocation& inv);
 // The {"line_displacement": {g1, v1, g2, v2}} form: the finite screw cylindroid (Ramahi-Tokad);
 // optional "alphas": [deg…] or "samples": N generators.
 json compute_cylindroid_of_line_displacement(const json& in);
+// The {"screws": [screw, screw]} form: the 2-system of two screws; optional "samples": N generators.
+json compute_cylindroid_of_screws(const json& in);
 
 }  // namespace screwmesh::cli

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "screwmesh/geom/common_normal.h"
 #include "screwmesh/geom/input_error.h"
 
 namespace screwmesh::geom {
@@ -28,15 +29,14 @@ std::string number(double x) {
 
 // Parallel axes: their 2-system holds the pure translation S_B − S_A (real parts cancel), so the
 // cylindroid has gone to infinity: no nodal line, no principal axes. Refuse, saying which case.
-[[noreturn]] void refuse_parallel(const Line& la, const Line& lb, double pa, double pb,
-                                  double sin_delta, const std::string& field) {
-  const Vec3 q = lb.point();
-  const double scale = std::max({1.0, la.point().norm(), q.norm(), std::abs(pa), std::abs(pb)});
-  const bool coaxial = la.distance_to(q) <= 1e-12 * scale;
+[[noreturn]] void refuse_parallel(const CommonNormal& normal, double sin_delta, double pa, double pb,
+                                  const std::string& field) {
+  const bool coaxial = normal.angle.du == 0.0;  // common_normal's coincident-lines case
+  const double scale = std::max({1.0, normal.foot_a.norm(), std::abs(pa), std::abs(pb)});
   const std::string second = field + "[1]", first = field + "[0]";
   if (coaxial && std::abs(pb - pa) <= 1e-12 * scale)
     throw InputError(second, "the same screw as " + first +
-                                 " (up to sign): two multiples of one screw span a 1-system, not a cylindroid");
+                                 " (up to sign): multiples of one screw span a 1-system, not a cylindroid");
   throw InputError(second, std::string(coaxial ? "coaxial with " : "axis parallel to ") + first +
                                " (sin δ = " + number(sin_delta) +
                                "): the 2-system holds a pure translation and has no cylindroid");
@@ -49,21 +49,19 @@ TwoScrewCylindroid TwoScrewCylindroid::from_screws(const Screw& a, const Screw& 
   const Vec3 sa = checked_direction(a, field + "[0]");
   const Vec3 sb = checked_direction(b, field + "[1]");
   const Line la = Line::from_plucker(sa, a.axis.moment), lb = Line::from_plucker(sb, b.axis.moment);
-  const Vec3 n = sa.cross(sb);
-  const double sin_delta = n.norm(), cos_delta = sa.dot(sb);
-  if (sin_delta < kMinSinDelta) refuse_parallel(la, lb, a.pitch, b.pitch, sin_delta, field);
+  const double sin_delta = sa.cross(sb).norm(), cos_delta = sa.dot(sb);
+  const CommonNormal normal = common_normal(la, lb, kMinSinDelta);
+  if (normal.parallel) refuse_parallel(normal, sin_delta, a.pitch, b.pitch, field);
 
   TwoScrewCylindroid c;
   c.screw_a = {la, a.pitch};
   c.screw_b = {lb, b.pitch};
-  const Vec3 z = n / sin_delta;
-  // Feet of the common normal: pa + ta sa and pb + tb sb with (foot_b − foot_a) ∥ n.
-  const Vec3 pa = la.point(), pb = lb.point(), w = pb - pa;
-  const double nn = sin_delta * sin_delta;
-  c.foot_a = pa + (w.cross(sb).dot(n) / nn) * sa;
-  c.foot_b = pb + (w.cross(sa).dot(n) / nn) * sb;
-  c.delta = std::atan2(sin_delta, cos_delta);
-  c.d = w.dot(z);
+  const Vec3 z = normal.normal.direction;
+  c.foot_a = normal.foot_a;
+  c.foot_b = normal.foot_b;
+  c.delta = normal.angle.re;
+  c.d = normal.angle.du;
+  const Vec3 pa = la.point(), pb = lb.point();
 
   const double dp = b.pitch - a.pitch;  // ΔP = P_B − P_A
   const double cot_delta = cos_delta / sin_delta;

@@ -23,5 +23,7 @@ int run_cylindroid(const Invocation& inv);
 json compute_cylindroid_of_line_displacement(const json& in);
 // The {"g1", "v1", "g2", "v2"} object at path as a finite screw cylindroid, lengths times scale.
 geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::string& path, double scale = 1.0);
+// The {"screws": [screw, screw]} form: the 2-system of two screws; optional "samples": N generators.
+json compute_cylindroid_of_screws(const json& in);
 
 }  // namespace screwmesh::cli

@@ -1,0 +1,18 @@
+#pragma once
+// cylindroid_surface: the cylindroid as a RuledSurface in its canonical form (Plücker's conoid).
+#include "screwmesh/mesh/ruled_surface.h"
+
+namespace screwmesh::mesh {
+
+// The cylindroid whose principal frame (Z along the nodal line, origin at the centre where the
+// principal axes cross, X and Y the principal axes) is principal_frame (principal → world), of
+// half nodal length A (length unit, A ≥ 0: the nodal segment is z ∈ [−A, A]). Its generator at
+// orientation θ (radians, about Z from X) is the line through (0, 0, A sin 2θ) along
+// (cos θ, sin θ, 0), i.e. z = A sin 2θ (Perez Gracia eq. (3.11) in the principal frame); u = θ over
+// [theta0, theta1] and t ∈ [t0, t1] measured from the nodal line. θ and θ + π are the same line, so
+// a range of length π with t symmetric about 0 is the whole surface.
+// Throws geom::InputError (fields "half_length", "theta", "t") for non-finite or empty ranges.
+RuledSurface cylindroid_surface(const geom::RigidTransform& principal_frame, double half_length,
+                                double theta0, double theta1, double t0, double t1);
+
+}  // namespace screwmesh::mesh

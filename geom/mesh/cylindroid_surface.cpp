@@ -1,0 +1,32 @@
+#include "screwmesh/mesh/cylindroid_surface.h"
+
+#include <cmath>
+
+#include "screwmesh/geom/input_error.h"
+
+namespace screwmesh::mesh {
+
+RuledSurface cylindroid_surface(const geom::RigidTransform& principal_frame, double half_length,
+                                double theta0, double theta1, double t0, double t1) {
+  if (!std::isfinite(half_length) || half_length < 0.0)
+    throw geom::InputError("half_length", "must be a finite length >= 0");
+  if (!std::isfinite(theta0) || !std::isfinite(theta1) || !(theta0 < theta1))
+    throw geom::InputError("theta", "must be a finite range with theta0 < theta1");
+  if (!std::isfinite(t0) || !std::isfinite(t1) || !(t0 < t1))
+    throw geom::InputError("t", "must be a finite range with t0 < t1");
+  RuledSurface s;
+  // Plücker's conoid z = A sin 2θ: every generator meets the nodal line (Z) at right angles, so its
+  // foot point from the centre is its point on the nodal line and t is measured from there.
+  s.generator = [half_length](double theta) {
+    const geom::Vec3 d(std::cos(theta), std::sin(theta), 0.0);
+    return geom::Line{d, geom::Vec3(0.0, 0.0, half_length * std::sin(2.0 * theta)).cross(d)};
+  };
+  s.u0 = theta0;
+  s.u1 = theta1;
+  s.t0 = t0;
+  s.t1 = t1;
+  s.frame = principal_frame;
+  return s;
+}
+
+}  // namespace screwmesh::mesh

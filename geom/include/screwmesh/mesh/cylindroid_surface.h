@@ -15,4 +15,9 @@ namespace screwmesh::mesh {
 RuledSurface cylindroid_surface(const geom::RigidTransform& principal_frame, double half_length,
                                 double theta0, double theta1, double t0, double t1);
 
+// The nodal line of cylindroid_surface(principal_frame, …): the principal Z axis, directed +Z.
+inline geom::Line cylindroid_nodal_line(const geom::RigidTransform& principal_frame) {
+  return principal_frame.apply(geom::Line{geom::Vec3::UnitZ(), geom::Vec3::Zero()});
+}
+
 }  // namespace screwmesh::mesh

@@ -1,0 +1,216 @@
+#include "screwmesh/mesh/conoid_slab.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <unordered_set>
+
+#include "screwmesh/geom/input_error.h"
+#include "screwmesh/mesh/ruled_surface_sampling.h"
+
+namespace screwmesh::mesh {
+namespace {
+
+using geom::Vec3;
+constexpr double pi = std::numbers::pi;
+
+// Coordinates about the nodal line: Z along it, origin at its point().
+struct AxisFrame {
+  geom::Mat3 r;  // rows e1, e2, ez: world → local
+  Vec3 origin;
+  explicit AxisFrame(const geom::Line& nodal) : origin(nodal.point()) {
+    const Vec3 ez = nodal.direction.normalized(), e1 = geom::any_perpendicular(ez);
+    r.row(0) = e1;
+    r.row(1) = ez.cross(e1);
+    r.row(2) = ez;
+  }
+  Vec3 local(const Vec3& x) const { return r * (x - origin); }
+  Vec3 world(const Vec3& x) const { return r.transpose() * x + origin; }
+};
+
+// A generator seen from the nodal line: its turn φ, its height z where it meets the line, the t at
+// which it does, and ∂z/∂φ.
+struct Generator {
+  double phi, z, t_axis, slope = 0.0;
+};
+
+std::vector<Generator> generators_about(const RuledSurface& s, const std::vector<double>& us,
+                                        const AxisFrame& frame) {
+  std::vector<Generator> g;
+  const double scale = std::max({1.0, std::abs(s.t0), std::abs(s.t1)});
+  for (const double u : us) {
+    const Vec3 f = frame.local(s.foot(u)), d = frame.r * s.direction(u);
+    if (std::abs(d.z()) > 1e-9) throw geom::InputError("nodal_line", "a generator is not perpendicular to it");
+    const double t_axis = -(f.x() * d.x() + f.y() * d.y()) / (d.x() * d.x() + d.y() * d.y());
+    if (std::hypot(f.x() + t_axis * d.x(), f.y() + t_axis * d.y()) > 1e-7 * (scale + f.norm()))
+      throw geom::InputError("nodal_line", "a generator does not meet it");
+    double phi = std::atan2(d.y(), d.x());
+    if (!g.empty()) phi = g.back().phi + std::remainder(phi - g.back().phi, 2.0 * pi);
+    g.push_back({phi, f.z(), t_axis});
+  }
+  const std::size_t n = g.size();
+  const double sense = g.back().phi > g.front().phi ? 1.0 : -1.0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(sense * (g[i].phi - g[i - 1].phi) > 0.0))
+      throw geom::InputError("u", "the generators must turn monotonically about the nodal line");
+  if (std::abs(g.back().phi - g.front().phi) > pi + 1e-9)
+    throw geom::InputError("u", "the generators turn through more than a half turn: the surface covers itself");
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? n - 1 : i + 1;
+    g[i].slope = (g[b].z - g[a].z) / (g[b].phi - g[a].phi);
+  }
+  if (sense < 0) std::reverse(g.begin(), g.end());  // columns in increasing φ
+  return g;
+}
+
+// A ray of the planar triangulation: a generator (or, for t < 0, its half beyond the nodal line at
+// φ + π) with the distances ρ of its samples.
+struct Column {
+  double phi, z, slope;
+  std::vector<double> rho;
+};
+
+std::vector<double> radii(double lo, double hi, double step) {
+  const auto k = static_cast<std::size_t>(std::max(1.0, std::ceil((hi - lo) / step)));
+  std::vector<double> r(k + 1);
+  for (std::size_t j = 0; j <= k; ++j) r[j] = j == k ? hi : lo + (hi - lo) * static_cast<double>(j) / static_cast<double>(k);
+  return r;
+}
+
+// The planar triangulation (counter-clockwise seen from +Z) of consecutive columns, each strip a
+// zipper between two rays: every triangle has an edge on one ray and its apex on the other, so it
+// is positively oriented whenever the rays are less than π apart and ρ > 0.
+struct Domain {
+  std::vector<std::array<std::uint32_t, 2>> points;  // (column, sample)
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+
+void zipper(const std::vector<double>& p, std::uint32_t pbase, const std::vector<double>& q,
+            std::uint32_t qbase, Domain& dom) {
+  std::size_t i = 0, j = 0;
+  while (i + 1 < p.size() || j + 1 < q.size()) {
+    const bool along_p = j + 1 == q.size() || (i + 1 < p.size() && p[i + 1] <= q[j + 1]);
+    const auto pi_ = static_cast<std::uint32_t>(pbase + i), qj = static_cast<std::uint32_t>(qbase + j);
+    if (along_p) {
+      dom.triangles.push_back({pi_, pi_ + 1, qj});
+      ++i;
+    } else {
+      dom.triangles.push_back({pi_, qj + 1, qj});
+      ++j;
+    }
+  }
+}
+
+// Appends the columns of one sector (increasing φ; closed: a full turn) and its strips.
+void add_sector(const std::vector<Column>& sector, bool closed, std::vector<Column>& cols, Domain& dom) {
+  std::vector<std::uint32_t> base;
+  for (const Column& c : sector) {
+    base.push_back(static_cast<std::uint32_t>(dom.points.size()));
+    for (std::size_t k = 0; k < c.rho.size(); ++k)
+      dom.points.push_back({static_cast<std::uint32_t>(cols.size()), static_cast<std::uint32_t>(k)});
+    cols.push_back(c);
+  }
+  const std::size_t n = sector.size();
+  for (std::size_t c = 0; c + 1 < n; ++c) zipper(sector[c].rho, base[c], sector[c + 1].rho, base[c + 1], dom);
+  if (closed) zipper(sector[n - 1].rho, base[n - 1], sector[0].rho, base[0], dom);
+}
+
+}  // namespace
+
+ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, double thickness,
+                       double chordal_error, double inner_radius, double hub_radius) {
+  const RuledSurfaceSampling sampling = sample_ruled_surface(s, chordal_error);
+  const AxisFrame frame(nodal_line);
+  const std::vector<Generator> gens = generators_about(s, sampling.u, frame);
+  const double step = sampling.t[1] - sampling.t[0];
+  const double half = 0.5 * thickness;
+  // Vertical half-thickness giving normal half-thickness `half` on the graph z = f(ρ, φ).
+  auto half_height = [&](double slope, double rho) {
+    const double r = std::max(rho, hub_radius);
+    return half * std::sqrt(1.0 + slope * slope / (r * r));
+  };
+
+  ConoidSlab out;
+  // Each generator has a side t > t_axis (ray φ) and a side t < t_axis (ray φ + π).
+  std::vector<Column> sides[2];
+  std::size_t absent[2] = {0, 0};
+  for (const Generator& g : gens) {
+    const double lo[2] = {s.t0 - g.t_axis, g.t_axis - s.t1}, hi[2] = {s.t1 - g.t_axis, g.t_axis - s.t0};
+    for (int k = 0; k < 2; ++k) {
+      const double start = std::max(lo[k], 0.0);
+      if (hi[k] > 0.0 && start < inner_radius) out.needs_hub = true;
+      const double from = std::max(start, inner_radius);
+      if (!(hi[k] > from)) {
+        ++absent[k];
+        continue;
+      }
+      sides[k].push_back({g.phi + k * pi, g.z, g.slope, radii(from, hi[k], step)});
+    }
+  }
+  for (int k = 0; k < 2; ++k)
+    if (absent[k] != 0 && absent[k] != gens.size())
+      throw geom::InputError("t", "the range must reach beyond the hub on every generator or on none");
+  if (out.needs_hub) {
+    out.hub_z_min = std::numeric_limits<double>::infinity();
+    out.hub_z_max = -out.hub_z_min;
+    for (const Generator& g : gens) {
+      const double h = half_height(g.slope, inner_radius);
+      out.hub_z_min = std::min(out.hub_z_min, g.z - h);
+      out.hub_z_max = std::max(out.hub_z_max, g.z + h);
+    }
+  }
+
+  std::vector<Column> cols;
+  Domain dom;
+  const bool both = !sides[0].empty() && !sides[1].empty();
+  const double gap = both ? sides[1].front().phi - sides[0].back().phi : 1.0;
+  if (both && gap <= 1e-9) {
+    // A half turn: the two sides close up into one annulus; the rays where they meet carry the
+    // samples of both.
+    auto merge = [](Column a, const Column& b) {
+      a.rho.insert(a.rho.end(), b.rho.begin(), b.rho.end());
+      std::sort(a.rho.begin(), a.rho.end());
+      a.rho.erase(std::unique(a.rho.begin(), a.rho.end()), a.rho.end());
+      return a;
+    };
+    std::vector<Column> ring(sides[0].begin(), sides[0].end() - 1);
+    ring.push_back(merge(sides[0].back(), sides[1].front()));
+    ring.insert(ring.end(), sides[1].begin() + 1, sides[1].end() - 1);
+    ring.front() = merge(ring.front(), sides[1].back());
+    add_sector(ring, true, cols, dom);
+  } else {
+    for (int k = 0; k < 2; ++k)
+      if (sides[k].size() >= 2) add_sector(sides[k], false, cols, dom);
+  }
+  if (dom.triangles.empty()) return out;
+
+  // Top (2i) and bottom (2i + 1) copies of every domain point.
+  geom::TriangleMesh& m = out.mesh;
+  m.vertices.reserve(2 * dom.points.size());
+  for (const auto& [c, k] : dom.points) {
+    const Column& col = cols[c];
+    const double rho = col.rho[k], h = half_height(col.slope, rho);
+    const double x = rho * std::cos(col.phi), y = rho * std::sin(col.phi);
+    m.vertices.push_back(frame.world(Vec3(x, y, col.z + h)));
+    m.vertices.push_back(frame.world(Vec3(x, y, col.z - h)));
+  }
+  std::unordered_set<std::uint64_t> edges;
+  auto key = [](std::uint32_t a, std::uint32_t b) { return static_cast<std::uint64_t>(a) << 32 | b; };
+  for (const auto& t : dom.triangles) {
+    m.triangles.push_back({2 * t[0], 2 * t[1], 2 * t[2]});
+    m.triangles.push_back({2 * t[0] + 1, 2 * t[2] + 1, 2 * t[1] + 1});
+    for (int e = 0; e < 3; ++e) edges.insert(key(t[e], t[(e + 1) % 3]));
+  }
+  // Walls on the boundary of the domain (edges without their reverse; the domain on their left).
+  for (const auto& t : dom.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = t[e], b = t[(e + 1) % 3];
+      if (edges.count(key(b, a))) continue;
+      m.triangles.push_back({2 * a + 1, 2 * b + 1, 2 * b});
+      m.triangles.push_back({2 * a + 1, 2 * b, 2 * a});
+    }
+  return out;
+}
+
+}  // namespace screwmesh::mesh

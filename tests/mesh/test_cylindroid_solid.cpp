@@ -1,0 +1,87 @@
+// Printable solids of cylindroids: every one valid by check_mesh, of the right volume and size.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "random_geometry.h"
+#include "screwmesh/geom/input_error.h"
+#include "screwmesh/mesh/conoid_slab.h"
+#include "screwmesh/mesh/cylindroid_surface.h"
+#include "screwmesh/mesh/mesh_validity.h"
+
+namespace screwmesh::mesh {
+namespace {
+
+using geom::Vec3;
+constexpr double pi = std::numbers::pi;
+// Ramahi-Tokad Example 1: Y1, Y2 (ERRATA), A = (Y2 − Y1)/2.
+constexpr double example1_A = 0.5 * (1.303544258403959 + 3.324270200567649);
+
+// The Sticher-frame finite screw cylindroid of Ramahi-Tokad eq. (19) (nodal line = y-axis), as in
+// eq. (38): FSC(α, t) = ζ⊥(α) + t n(α).
+RuledSurface sticher_cylindroid(double d, double h, double beta, double a0, double a1, double t0, double t1) {
+  const double sb = std::sin(beta), cb = std::cos(beta);
+  RuledSurface s;
+  s.generator = [=](double alpha) {
+    const double tau = std::tan(alpha / 2.0);
+    const double y = -(2 * d * cb * tau + h * sb * (1 + tau * tau)) / (2 * (sb * sb + tau * tau));
+    return geom::Line::from_point_direction(Vec3(0, y, 0), Vec3(sb, 0, tau));
+  };
+  s.u0 = a0;
+  s.u1 = a1;
+  s.t0 = t0;
+  s.t1 = t1;
+  return s;
+}
+const geom::Line y_axis{Vec3::UnitY(), Vec3::Zero()};
+
+void expect_valid(const geom::TriangleMesh& m, const std::string& what) {
+  const MeshValidity v = check_mesh(m);
+  EXPECT_TRUE(v.valid) << what << ": closed " << v.closed << " manifold " << v.manifold << " outward "
+                       << v.outward << " self-intersecting " << v.self_intersecting << " degenerate "
+                       << v.degenerate_faces << " volume " << v.volume;
+}
+
+TEST(ConoidSlab, WholeExample1SizeClosesIntoOneValidAnnulus) {
+  const RuledSurface s = cylindroid_surface({}, example1_A, -pi / 2, pi / 2, -6.0, 6.0);
+  const ConoidSlab slab = conoid_slab(s, cylindroid_nodal_line({}), 0.2, 0.01, 0.3, 0.4);
+  EXPECT_TRUE(slab.needs_hub);
+  expect_valid(slab.mesh, "whole");
+  EXPECT_EQ(check_mesh(slab.mesh).components, 1u);
+  EXPECT_EQ(check_mesh(slab.mesh).genus, 1);  // an annulus thickened: a solid torus
+}
+
+TEST(ConoidSlab, Example1FiniteScrewCylindroidInStichersFrame) {
+  const RuledSurface s = sticher_cylindroid(8, 2, pi / 3, -pi + 0.001, pi - 0.001, -6.0, 6.0);
+  const ConoidSlab slab = conoid_slab(s, y_axis, 0.2, 0.01, 0.3, 0.4);
+  EXPECT_TRUE(slab.needs_hub);
+  EXPECT_NEAR(slab.hub_z_min, -3.324270200567649 - 0.1, 0.3);
+  EXPECT_NEAR(slab.hub_z_max, 1.303544258403959 + 0.1, 0.3);
+  expect_valid(slab.mesh, "example 1");
+}
+
+TEST(ConoidSlab, PartialRangeAwayFromTheNodalLineHasVolumeAreaTimesThickness) {
+  // Off the nodal line the vertical thickening by (w/2)/cos γ has volume w ∫ dA_xy / cos γ =
+  // w × area exactly; the tessellation differs by the chordal error over both faces.
+  const double A = 1.7, th0 = 0.1, th1 = 1.2, t0 = 1.0, t1 = 5.0, w = 0.3, eps = 0.002;
+  const RuledSurface s = cylindroid_surface({}, A, th0, th1, t0, t1);
+  const ConoidSlab slab = conoid_slab(s, cylindroid_nodal_line({}), w, eps, 0.5, 0.6);
+  EXPECT_FALSE(slab.needs_hub);
+  const MeshValidity v = check_mesh(slab.mesh);
+  expect_valid(slab.mesh, "partial");
+  // Area = ∫∫ √(4A² cos²2θ + t²) dt dθ; the t integral in closed form, θ by Simpson's rule.
+  auto strip = [&](double th) {
+    const double a = 2 * A * std::abs(std::cos(2 * th));
+    auto f = [a](double t) { return 0.5 * (t * std::hypot(a, t) + a * a * std::asinh(t / a)); };
+    return f(t1) - f(t0);
+  };
+  const int n = 2000;
+  double area = strip(th0) + strip(th1);
+  for (int i = 1; i < n; ++i) area += (i % 2 ? 4 : 2) * strip(th0 + (th1 - th0) * i / n);
+  area *= (th1 - th0) / (3 * n);
+  EXPECT_NEAR(v.volume, w * area, 2 * eps * area) << area;
+}
+
+}  // namespace
+}  // namespace screwmesh::mesh

@@ -5,7 +5,8 @@
 
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
-#include "screwmesh/mesh/ruled_surface_solid.h"
+#include "screwmesh/mesh/conoid_solid.h"
+#include "screwmesh/mesh/ruled_surface_wrap.h"
 
 namespace {
 
@@ -29,19 +30,33 @@ void BM_CylindroidDisplaySurface(benchmark::State& state) {
 }
 BENCHMARK(BM_CylindroidDisplaySurface)->Arg(50)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond);
 
-// Printable solid at the default options (thickness 1 mm... see SolidOptions), whole surface.
+// Printable solid (hub ∪ slab by corefinement) at the default chordal error (0.05 mm);
+// arg = thickness in 0.1 mm. The same surface as the display bench: 120 mm across.
 void BM_CylindroidSolid(benchmark::State& state) {
   const mesh::RuledSurface s = mesh::cylindroid_surface({}, example1_A, -pi / 2, pi / 2, -60.0, 60.0);
   mesh::SolidOptions o;
   o.thickness = static_cast<double>(state.range(0)) * 0.1;
   std::size_t triangles = 0;
   for (auto _ : state) {
-    const geom::TriangleMesh m = mesh::ruled_surface_solid(s, o);
+    const geom::TriangleMesh m = mesh::conoid_solid(s, mesh::cylindroid_nodal_line({}), o);
     triangles = m.triangle_count();
     benchmark::DoNotOptimize(m.vertices.data());
   }
   state.counters["triangles"] = static_cast<double>(triangles);
 }
-BENCHMARK(BM_CylindroidSolid)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_CylindroidSolid)->Arg(20)->Arg(10)->Unit(benchmark::kSecond)->Iterations(3);
+
+// The alpha-wrap alternative on the same surface (thickness 2 mm); arg = alpha in 0.1 mm.
+void BM_CylindroidAlphaWrap(benchmark::State& state) {
+  const mesh::RuledSurface s = mesh::cylindroid_surface({}, example1_A, -pi / 2, pi / 2, -60.0, 60.0);
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    const geom::TriangleMesh m = mesh::ruled_surface_wrap(s, 2.0, 0.05, static_cast<double>(state.range(0)) * 0.1);
+    triangles = m.triangle_count();
+    benchmark::DoNotOptimize(m.vertices.data());
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+}
+BENCHMARK(BM_CylindroidAlphaWrap)->Arg(40)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

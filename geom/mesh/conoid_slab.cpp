@@ -165,9 +165,13 @@ ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, doub
   Domain dom;
   const bool both = !sides[0].empty() && !sides[1].empty();
   const double gap = both ? sides[1].front().phi - sides[0].back().phi : 1.0;
-  if (both && gap <= 1e-9) {
-    // A half turn: the two sides close up into one annulus; the rays where they meet carry the
-    // samples of both.
+  // Sides whose facing generators are within the chordal error of each other at the rim are one
+  // annulus (a half turn, or a range such as Ramahi-Tokad's |α| ≤ π − 0.001); the rays where they
+  // meet carry the samples of both, on the first side's ray.
+  double rim = inner_radius;
+  for (const auto& side : sides)
+    for (const Column& c : side) rim = std::max(rim, c.rho.back());
+  if (both && gap <= chordal_error / rim) {
     auto merge = [](Column a, const Column& b) {
       a.rho.insert(a.rho.end(), b.rho.begin(), b.rho.end());
       std::sort(a.rho.begin(), a.rho.end());

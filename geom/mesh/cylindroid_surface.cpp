@@ -29,4 +29,26 @@ RuledSurface cylindroid_surface(const geom::RigidTransform& principal_frame, dou
   return s;
 }
 
+RuledSurface finite_screw_cylindroid_surface(const geom::FiniteScrewCylindroid& c, double alpha0,
+                                             double alpha1, double t0, double t1) {
+  if (!std::isfinite(alpha0) || !std::isfinite(alpha1) || !(alpha0 < alpha1))
+    throw geom::InputError("alpha", "must be a finite range with alpha0 < alpha1");
+  if (!std::isfinite(t0) || !std::isfinite(t1) || !(t0 < t1))
+    throw geom::InputError("t", "must be a finite range with t0 < t1");
+  // With the frame's origin on the nodal line, the foot of every generator from it is where the
+  // generator meets the nodal line (they meet at right angles), so t counts from there as eq. (38)
+  // does. The centre is that origin; the lines are given relative to it (c is copied).
+  const geom::Vec3 centre = c.centre();
+  RuledSurface s;
+  s.generator = [c, centre](double alpha) {
+    return geom::Line::from_point_direction(c.nodal_point(alpha) - centre, c.direction(alpha));
+  };
+  s.u0 = alpha0;
+  s.u1 = alpha1;
+  s.t0 = t0;
+  s.t1 = t1;
+  s.frame = {geom::Mat3::Identity(), centre};
+  return s;
+}
+
 }  // namespace screwmesh::mesh

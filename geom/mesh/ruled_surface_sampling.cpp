@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "length_checks.h"
 #include "screwmesh/geom/input_error.h"
 
 namespace screwmesh::mesh {
@@ -54,8 +55,7 @@ void check_range(double lo, double hi, const char* field) {
 }  // namespace
 
 RuledSurfaceSampling sample_ruled_surface(const RuledSurface& s, double chordal_error) {
-  if (!std::isfinite(chordal_error) || chordal_error <= 0.0)
-    throw geom::InputError("chordal_error", "must be a finite length > 0");
+  detail::require_positive_length(chordal_error, "chordal_error");
   check_range(s.u0, s.u1, "u");
   check_range(s.t0, s.t1, "t");
   const double eps = chordal_error;

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "screwmesh/geom/input_error.h"
+#include "length_checks.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 
 namespace screwmesh::mesh {
@@ -16,10 +16,6 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Wrap = CGAL::Surface_mesh<Point>;
-
-void check_positive(double v, const char* field) {
-  if (!std::isfinite(v) || v <= 0.0) throw geom::InputError(field, "must be a finite length > 0");
-}
 
 geom::TriangleMesh to_triangle_mesh(const Wrap& w) {
   geom::TriangleMesh out;
@@ -44,9 +40,9 @@ geom::TriangleMesh to_triangle_mesh(const Wrap& w) {
 
 geom::TriangleMesh ruled_surface_wrap(const RuledSurface& s, double thickness, double chordal_error,
                                       double alpha) {
-  check_positive(thickness, "thickness");
-  check_positive(chordal_error, "chordal_error");
-  check_positive(alpha, "alpha");
+  detail::require_positive_length(thickness, "thickness");
+  detail::require_positive_length(chordal_error, "chordal_error");
+  detail::require_positive_length(alpha, "alpha");
   const double offset = 0.5 * thickness;
   const geom::TriangleMesh surface = ruled_surface_mesh(s, chordal_error);
   std::vector<Point> points;

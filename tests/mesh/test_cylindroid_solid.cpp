@@ -7,8 +7,10 @@
 #include "random_geometry.h"
 #include "screwmesh/geom/input_error.h"
 #include "screwmesh/mesh/conoid_slab.h"
+#include "screwmesh/mesh/conoid_solid.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/mesh/ruled_surface_wrap.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -81,6 +83,80 @@ TEST(ConoidSlab, PartialRangeAwayFromTheNodalLineHasVolumeAreaTimesThickness) {
   for (int i = 1; i < n; ++i) area += (i % 2 ? 4 : 2) * strip(th0 + (th1 - th0) * i / n);
   area *= (th1 - th0) / (3 * n);
   EXPECT_NEAR(v.volume, w * area, 2 * eps * area) << area;
+}
+
+// Ramahi-Tokad Example 1 from the project's finite screw cylindroid (d = 8, h = 2, β = π/3,
+// already in Sticher's frame; the same input as the geom tests), over the paper's ranges
+// π − 0.001 ≥ α ≥ −π + 0.001 and 6 ≥ t ≥ −6.
+geom::FiniteScrewCylindroid example1() {
+  const double s60 = std::sqrt(3.0) / 2.0;
+  return geom::FiniteScrewCylindroid({0, s60, 0.5}, {8, 2 * s60, 1}, {0, -s60, 0.5}, {-8, -4 * s60, 2});
+}
+
+TEST(ConoidSolid, Example1IsOneValidSolidAroundTheNodalSegment) {
+  const geom::FiniteScrewCylindroid c = example1();
+  ASSERT_NEAR(c.half_length(), example1_A, 1e-9);
+  const RuledSurface s = finite_screw_cylindroid_surface(c, -pi + 0.001, pi - 0.001, -6.0, 6.0);
+  SolidOptions o;
+  o.thickness = 0.2;
+  o.chordal_error = 0.01;
+  const geom::TriangleMesh m = conoid_solid(s, c.nodal_line(), o);
+  const MeshValidity v = check_mesh(m);
+  expect_valid(m, "example 1");
+  EXPECT_EQ(v.components, 1u);
+}
+
+TEST(ConoidSolid, RandomCylindroidsAreAllValid) {
+  test::RandomGeometry rnd(5050);
+  int hubs = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const double A = rnd.uniform(0.2, 4.0);
+    const double T = rnd.uniform(1.5, 8.0);
+    const double w = rnd.uniform(0.05, 0.1) * T;
+    // Ranges: the whole surface, partial turns, one-sided and off-axis t ranges.
+    const double th0 = rnd.uniform(-pi, pi);
+    const int kind = trial % 5;
+    const double th1 = kind == 0 ? th0 + pi : th0 + rnd.uniform(0.2, pi);
+    const double t0 = kind == 3 ? rnd.uniform(0.1, 0.5) * T : -rnd.uniform(0.3, 1.0) * T;
+    const double t1 = kind == 4 ? rnd.uniform(-0.3, 0.1) * T : rnd.uniform(0.3, 1.0) * T;
+    const geom::RigidTransform frame = rnd.transform(20.0);
+    const RuledSurface s = cylindroid_surface(frame, A, th0, th1, std::min(t0, t1 - 0.5), t1);
+    SolidOptions o;
+    o.thickness = w;
+    o.chordal_error = 0.01 * T;
+    const geom::TriangleMesh m = conoid_solid(s, cylindroid_nodal_line(frame), o);
+    const MeshValidity v = check_mesh(m);
+    EXPECT_TRUE(v.valid) << "trial " << trial << ": closed " << v.closed << " manifold " << v.manifold
+                         << " outward " << v.outward << " self-intersecting " << v.self_intersecting;
+    EXPECT_EQ(v.components, 1u) << trial;
+    hubs += conoid_slab(s, cylindroid_nodal_line(frame), w, o.chordal_error, 1.5 * w, 2 * w).needs_hub;
+  }
+  EXPECT_GE(hubs, 30);  // most cases cross the nodal line
+}
+
+TEST(ConoidSolid, RefusesBadOptionsAndNonConoids) {
+  const RuledSurface s = cylindroid_surface({}, 1.0, 0.0, 1.0, -3.0, 3.0);
+  SolidOptions o;
+  o.thickness = 0.0;
+  EXPECT_THROW(conoid_solid(s, cylindroid_nodal_line({}), o), geom::InputError);
+  o.thickness = 0.2;
+  o.hub_radius = -1.0;
+  EXPECT_THROW(conoid_solid(s, cylindroid_nodal_line({}), o), geom::InputError);
+  o.hub_radius = 0.0;
+  // The X axis is not the nodal line; a range of more than a half turn covers itself.
+  EXPECT_THROW(conoid_solid(s, geom::Line{Vec3::UnitX(), Vec3::Zero()}, o), geom::InputError);
+  EXPECT_THROW(conoid_solid(cylindroid_surface({}, 1.0, 0.0, 3.5, -3.0, 3.0), cylindroid_nodal_line({}), o),
+               geom::InputError);
+}
+
+TEST(RuledSurfaceWrap, ClosedValidSolidAroundACylindroid) {
+  // The fallback for any ruled surface, valid by CGAL's guarantee; coarse to stay fast.
+  const RuledSurface s = cylindroid_surface({}, 1.0, -pi / 2, pi / 2, -3.0, 3.0);
+  const geom::TriangleMesh m = ruled_surface_wrap(s, 0.6, 0.05, 0.6);
+  const MeshValidity v = check_mesh(m);
+  expect_valid(m, "wrap");
+  EXPECT_EQ(v.components, 1u);
+  EXPECT_THROW(ruled_surface_wrap(s, 0.6, 0.05, 0.0), geom::InputError);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
 // cylindroid_surface: the cylindroid as a RuledSurface in its canonical form (Plücker's conoid).
+#include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/mesh/ruled_surface.h"
 
 namespace screwmesh::mesh {
@@ -14,6 +15,13 @@ namespace screwmesh::mesh {
 // Throws geom::InputError (fields "half_length", "theta", "t") for non-finite or empty ranges.
 RuledSurface cylindroid_surface(const geom::RigidTransform& principal_frame, double half_length,
                                 double theta0, double theta1, double t0, double t1);
+
+// Ramahi-Tokad's finite screw cylindroid over α ∈ [alpha0, alpha1] ⊂ [−π, π] and t ∈ [t0, t1]
+// (eq. (38): FSC(α, t), t measured from the nodal line), in c's world frame. Its nodal line is
+// c.nodal_line(). α = ±π are ordinary generators (c evaluates half angles), so [−π, π] is the
+// whole surface. Throws geom::InputError ("alpha", "t") for non-finite or empty ranges.
+RuledSurface finite_screw_cylindroid_surface(const geom::FiniteScrewCylindroid& c, double alpha0,
+                                             double alpha1, double t0, double t1);
 
 // The nodal line of cylindroid_surface(principal_frame, …): the principal Z axis, directed +Z.
 inline geom::Line cylindroid_nodal_line(const geom::RigidTransform& principal_frame) {

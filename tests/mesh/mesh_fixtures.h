@@ -3,22 +3,16 @@
 #include <cmath>
 #include <map>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/mesh/box_mesh.h"
+#include "screwmesh/mesh/transform_mesh.h"
 
 namespace screwmesh::test {
 
 using geom::TriangleMesh;
 using geom::Vec3;
 
-// The axis-aligned box [lo, lo + size], triangles counter-clockwise seen from outside.
-inline TriangleMesh box_mesh(const Vec3& lo, const Vec3& size) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back(lo + Vec3((i & 1) * size.x(), (i >> 1 & 1) * size.y(), (i >> 2 & 1) * size.z()));
-  m.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                 {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  return m;
-}
+// The axis-aligned box [lo, lo + size].
+inline TriangleMesh box_at(const Vec3& lo, const Vec3& size) { return mesh::box_mesh(lo, lo + size); }
 
 inline TriangleMesh unit_tetrahedron() {
   TriangleMesh m;
@@ -33,12 +27,7 @@ inline TriangleMesh inverted(TriangleMesh m) {
 }
 
 // a and b as one mesh, without merging vertices.
-inline TriangleMesh appended(TriangleMesh a, const TriangleMesh& b) {
-  const auto base = static_cast<std::uint32_t>(a.vertices.size());
-  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
-  for (auto t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-  return a;
-}
+inline TriangleMesh appended(const TriangleMesh& a, const TriangleMesh& b) { return mesh::append_mesh(a, b); }
 
 // Merges vertices at identical positions.
 inline TriangleMesh welded(const TriangleMesh& m) {

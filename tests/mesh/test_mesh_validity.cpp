@@ -8,7 +8,7 @@
 namespace screwmesh::mesh {
 namespace {
 
-using test::box_mesh;
+using test::box_at;
 using test::Vec3;
 
 TEST(MeshValidity, TetrahedronIsValidWithAnalyticVolume) {
@@ -27,7 +27,7 @@ TEST(MeshValidity, RandomlyPlacedBoxesAreValidWithAnalyticVolume) {
   test::RandomGeometry rnd(5);
   for (int i = 0; i < 20; ++i) {
     const Vec3 size(rnd.uniform(0.1, 50), rnd.uniform(0.1, 50), rnd.uniform(0.1, 50));
-    geom::TriangleMesh m = box_mesh(rnd.vec(100), size);
+    geom::TriangleMesh m = box_at(rnd.vec(100), size);
     const auto R = rnd.rotation();
     for (auto& v : m.vertices) v = R * v;
     const MeshValidity r = check_mesh(m);
@@ -39,7 +39,7 @@ TEST(MeshValidity, RandomlyPlacedBoxesAreValidWithAnalyticVolume) {
 }
 
 TEST(MeshValidity, InvertedCubeIsNotOutward) {
-  const MeshValidity r = check_mesh(test::inverted(box_mesh(Vec3::Zero(), Vec3::Ones())));
+  const MeshValidity r = check_mesh(test::inverted(box_at(Vec3::Zero(), Vec3::Ones())));
   EXPECT_TRUE(r.closed && r.manifold && r.oriented && !r.self_intersecting);
   EXPECT_FALSE(r.outward);
   EXPECT_NEAR(r.volume, -1.0, 1e-15);
@@ -47,7 +47,7 @@ TEST(MeshValidity, InvertedCubeIsNotOutward) {
 }
 
 TEST(MeshValidity, OpenBoxIsNotClosed) {
-  geom::TriangleMesh m = box_mesh(Vec3::Zero(), Vec3::Ones());
+  geom::TriangleMesh m = box_at(Vec3::Zero(), Vec3::Ones());
   m.triangles.erase(m.triangles.begin() + 2, m.triangles.begin() + 4);  // the +z lid
   const MeshValidity r = check_mesh(m);
   EXPECT_FALSE(r.closed);
@@ -60,8 +60,8 @@ TEST(MeshValidity, OpenBoxIsNotClosed) {
 
 TEST(MeshValidity, CubesSharingAnEdgeAreNotManifold) {
   // [0,1]³ and [1,2]×[1,2]×[0,1] touch along the edge x = y = 1.
-  const auto m = test::welded(test::appended(box_mesh(Vec3::Zero(), Vec3::Ones()),
-                                             box_mesh(Vec3(1, 1, 0), Vec3::Ones())));
+  const auto m = test::welded(test::appended(box_at(Vec3::Zero(), Vec3::Ones()),
+                                             box_at(Vec3(1, 1, 0), Vec3::Ones())));
   ASSERT_EQ(m.vertices.size(), 14u);
   const MeshValidity r = check_mesh(m);
   EXPECT_TRUE(r.closed);
@@ -85,7 +85,7 @@ TEST(MeshValidity, TetrahedraSharingAVertexAreNotManifoldAtIt) {
 }
 
 TEST(MeshValidity, OverlappingCubesSelfIntersect) {
-  const auto m = test::appended(box_mesh(Vec3::Zero(), Vec3::Ones()), box_mesh(Vec3(0.5, 0.4, 0.3), Vec3::Ones()));
+  const auto m = test::appended(box_at(Vec3::Zero(), Vec3::Ones()), box_at(Vec3(0.5, 0.4, 0.3), Vec3::Ones()));
   const MeshValidity r = check_mesh(m);
   EXPECT_TRUE(r.closed && r.manifold && r.oriented);
   EXPECT_TRUE(r.self_intersecting);
@@ -95,7 +95,7 @@ TEST(MeshValidity, OverlappingCubesSelfIntersect) {
 }
 
 TEST(MeshValidity, DisjointCubesAreOneValidMesh) {
-  const auto m = test::appended(box_mesh(Vec3::Zero(), Vec3::Ones()), box_mesh(Vec3(1.5, 0, 0), Vec3(1, 2, 3)));
+  const auto m = test::appended(box_at(Vec3::Zero(), Vec3::Ones()), box_at(Vec3(1.5, 0, 0), Vec3(1, 2, 3)));
   const MeshValidity r = check_mesh(m);
   EXPECT_TRUE(r.valid);
   EXPECT_EQ(r.components, 2u);
@@ -103,8 +103,8 @@ TEST(MeshValidity, DisjointCubesAreOneValidMesh) {
 }
 
 TEST(MeshValidity, CavityMustBeInvertedToBoundAVolume) {
-  const auto outer = box_mesh(Vec3::Zero(), Vec3::Constant(3));
-  const auto inner = box_mesh(Vec3::Ones(), Vec3::Ones());
+  const auto outer = box_at(Vec3::Zero(), Vec3::Constant(3));
+  const auto inner = box_at(Vec3::Ones(), Vec3::Ones());
   const MeshValidity hollow = check_mesh(test::appended(outer, test::inverted(inner)));
   EXPECT_TRUE(hollow.valid);
   EXPECT_NEAR(hollow.volume, 26.0, 1e-13);
@@ -128,7 +128,7 @@ TEST(MeshValidity, DegenerateTriangleAlone) {
 TEST(MeshValidity, ClosedMeshWithOneDegenerateFace) {
   // Split the cube edge 0–2 at its midpoint m on the -x side only and close the seam with the
   // zero-area triangle (0, 2, m): closed, manifold and oriented, yet degenerate.
-  geom::TriangleMesh c = box_mesh(Vec3::Zero(), Vec3::Ones());
+  geom::TriangleMesh c = box_at(Vec3::Zero(), Vec3::Ones());
   const std::uint32_t mid = 8;
   c.vertices.push_back(Vec3(0, 0.5, 0));
   // (0, 6, 2) is the -x face on edge 0–2: replace it by (0, 6, m) and (m, 6, 2).
@@ -161,7 +161,7 @@ TEST(MeshValidity, TorusHasGenusOne) {
 }
 
 TEST(MeshValidity, MisorientedFaceIsReported) {
-  geom::TriangleMesh m = box_mesh(Vec3::Zero(), Vec3::Ones());
+  geom::TriangleMesh m = box_at(Vec3::Zero(), Vec3::Ones());
   std::swap(m.triangles[0][1], m.triangles[0][2]);
   const MeshValidity r = check_mesh(m);
   EXPECT_EQ(r.misoriented_edges, 3u);
@@ -172,7 +172,7 @@ TEST(MeshValidity, MisorientedFaceIsReported) {
 
 TEST(MeshValidity, UnweldedCubeIsOpen) {
   geom::TriangleMesh soup;
-  const auto c = box_mesh(Vec3::Zero(), Vec3::Ones());
+  const auto c = box_at(Vec3::Zero(), Vec3::Ones());
   for (const auto& t : c.triangles) {
     const auto b = static_cast<std::uint32_t>(soup.vertices.size());
     for (auto v : t) soup.vertices.push_back(c.vertices[v]);

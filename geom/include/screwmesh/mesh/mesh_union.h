@@ -1,0 +1,16 @@
+#pragma once
+// mesh_union: the boolean union of closed solids (CGAL corefinement; inputs are copied, not modified).
+#include <vector>
+
+#include "screwmesh/geom/triangle_mesh.h"
+
+namespace screwmesh::mesh {
+
+// The union of solids: each a valid closed, outward, self-intersection-free triangle mesh (mm).
+// Returns one closed mesh bounding the union (disjoint solids stay separate components).
+// Throws std::runtime_error when corefinement cannot produce a manifold result (e.g. an input
+// that is not a solid, or inputs touching along a non-manifold edge).
+geom::TriangleMesh mesh_union(const std::vector<geom::TriangleMesh>& solids);
+geom::TriangleMesh mesh_union(const geom::TriangleMesh& a, const geom::TriangleMesh& b);
+
+}  // namespace screwmesh::mesh

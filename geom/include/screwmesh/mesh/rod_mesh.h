@@ -1,0 +1,14 @@
+#pragma once
+// rod_mesh: a capped circular cylinder (a rod, a pin, a boss) as a closed outward triangle mesh.
+#include "screwmesh/geom/triangle_mesh.h"
+
+namespace screwmesh::mesh {
+
+// The rod from a to b (mm, a ≠ b) of the given radius (mm, > 0): a regular prism with `segments`
+// (≥ 3) sides inscribed in the cylinder, closed by two fans. phase (radians) turns the ring about
+// the axis, from the reference direction any_perpendicular(b − a).
+// Volume: (segments/2) r² sin(2π/segments) |b − a|.
+geom::TriangleMesh rod_mesh(const geom::Vec3& a, const geom::Vec3& b, double radius, int segments,
+                            double phase = 0.0);
+
+}  // namespace screwmesh::mesh

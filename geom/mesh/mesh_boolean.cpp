@@ -1,0 +1,98 @@
+// Booleans by CGAL corefinement (mesh_union.h, mesh_difference.h). Corefinement is the costliest
+// CGAL header to compile (~44 s, STACK.md), so every boolean lives in this one translation unit.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "screwmesh/mesh/mesh_difference.h"
+#include "screwmesh/mesh/mesh_union.h"
+
+namespace screwmesh::mesh {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+SurfaceMesh to_surface_mesh(const geom::TriangleMesh& m, const char* what) {
+  SurfaceMesh sm;
+  sm.reserve(m.vertices.size(), 3 * m.triangles.size() / 2, m.triangles.size());
+  for (const auto& v : m.vertices) sm.add_vertex(K::Point_3(v.x(), v.y(), v.z()));
+  for (const auto& t : m.triangles) {
+    using VI = SurfaceMesh::Vertex_index;
+    if (sm.add_face(VI(t[0]), VI(t[1]), VI(t[2])) == SurfaceMesh::null_face())
+      throw std::runtime_error(std::string(what) + ": input is not an oriented 2-manifold");
+  }
+  return sm;
+}
+
+geom::TriangleMesh to_triangle_mesh(SurfaceMesh& sm) {
+  sm.collect_garbage();  // corefinement leaves removed elements behind; indices become contiguous
+  geom::TriangleMesh m;
+  m.vertices.reserve(sm.number_of_vertices());
+  for (auto v : sm.vertices()) {
+    const auto& p = sm.point(v);
+    m.vertices.emplace_back(p.x(), p.y(), p.z());
+  }
+  m.triangles.reserve(sm.number_of_faces());
+  for (auto f : sm.faces()) {
+    std::array<std::uint32_t, 3> t{};
+    int i = 0;
+    for (auto v : sm.vertices_around_face(sm.halfedge(f))) t[i++] = static_cast<std::uint32_t>(v.idx());
+    m.triangles.push_back(t);
+  }
+  return m;
+}
+
+// a ∪ b; both are consumed (corefinement modifies its inputs).
+SurfaceMesh unite(SurfaceMesh& a, SurfaceMesh& b) {
+  SurfaceMesh out;
+  if (!PMP::corefine_and_compute_union(a, b, out))
+    throw std::runtime_error("mesh_union: corefinement gave a non-manifold union");
+  return out;
+}
+
+// The union of meshes[lo, hi) by halves, so that each corefinement sees similar sizes.
+SurfaceMesh unite_range(std::vector<SurfaceMesh>& meshes, std::size_t lo, std::size_t hi) {
+  if (hi - lo == 1) return std::move(meshes[lo]);
+  const std::size_t mid = lo + (hi - lo) / 2;
+  SurfaceMesh a = unite_range(meshes, lo, mid);
+  SurfaceMesh b = unite_range(meshes, mid, hi);
+  return unite(a, b);
+}
+
+SurfaceMesh unite_all(const std::vector<geom::TriangleMesh>& solids, const char* what) {
+  std::vector<SurfaceMesh> meshes;
+  meshes.reserve(solids.size());
+  for (const auto& s : solids)
+    if (!s.empty()) meshes.push_back(to_surface_mesh(s, what));
+  if (meshes.empty()) return {};
+  return unite_range(meshes, 0, meshes.size());
+}
+
+}  // namespace
+
+geom::TriangleMesh mesh_union(const std::vector<geom::TriangleMesh>& solids) {
+  SurfaceMesh u = unite_all(solids, "mesh_union");
+  return to_triangle_mesh(u);
+}
+
+geom::TriangleMesh mesh_union(const geom::TriangleMesh& a, const geom::TriangleMesh& b) {
+  return mesh_union(std::vector<geom::TriangleMesh>{a, b});
+}
+
+geom::TriangleMesh mesh_difference(const geom::TriangleMesh& solid,
+                                   const std::vector<geom::TriangleMesh>& cutters) {
+  SurfaceMesh a = to_surface_mesh(solid, "mesh_difference");
+  SurfaceMesh b = unite_all(cutters, "mesh_difference");
+  if (b.is_empty()) return to_triangle_mesh(a);
+  SurfaceMesh out;
+  if (!PMP::corefine_and_compute_difference(a, b, out))
+    throw std::runtime_error("mesh_difference: corefinement gave a non-manifold difference");
+  return to_triangle_mesh(out);
+}
+
+}  // namespace screwmesh::mesh

@@ -1,0 +1,95 @@
+// Rods, spheres and boxes: valid solids whose volumes match the analytic ones within the chordal error.
+#include <gtest/gtest.h>
+
+#include "mesh_fixtures.h"
+#include "random_geometry.h"
+#include "screwmesh/mesh/box_mesh.h"
+#include "screwmesh/mesh/chordal_segments.h"
+#include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/mesh/rod_mesh.h"
+#include "screwmesh/mesh/sphere_mesh.h"
+
+namespace screwmesh::mesh {
+namespace {
+
+using geom::Vec3;
+
+TEST(ChordalSegments, CircleSegmentsIsTheLeastMeetingTheBound) {
+  test::RandomGeometry rnd(11);
+  for (int i = 0; i < 1000; ++i) {
+    const double r = std::pow(10.0, rnd.uniform(-1, 2));
+    const double e = r * std::pow(10.0, rnd.uniform(-5, -0.5));
+    const int n = circle_segments(r, e);
+    ASSERT_LE(r * (1 - std::cos(M_PI / n)), e * (1 + 1e-9));
+    if (n > 3) {
+      ASSERT_GT(r * (1 - std::cos(M_PI / (n - 1))), e);
+    }
+  }
+  EXPECT_EQ(circle_segments(1.0, 2.0), 3);
+  EXPECT_EQ(circle_segments(1.0, 1 - std::cos(M_PI / 12)), 12);
+}
+
+TEST(RodMesh, RandomRodsAreValidWithPrismAndCylinderVolumes) {
+  test::RandomGeometry rnd(12);
+  for (int i = 0; i < 50; ++i) {
+    const Vec3 a = rnd.vec(100), b = a + rnd.unit() * rnd.uniform(0.5, 80);
+    const double r = rnd.uniform(0.2, 10), e = r * rnd.uniform(1e-4, 0.05);
+    const int n = circle_segments(r, e);
+    const MeshValidity v = check_mesh(rod_mesh(a, b, r, n, rnd.uniform(0, 6)));
+    ASSERT_TRUE(v.valid) << i;
+    ASSERT_EQ(v.triangles, 4u * n);
+    ASSERT_EQ(v.genus, 0);
+    const double L = (b - a).norm();
+    ASSERT_NEAR(v.volume, 0.5 * n * r * r * std::sin(2 * M_PI / n) * L, 1e-11 * r * r * L);
+    // The prism lies between the cylinder and the cylinder shrunk by the chordal error.
+    ASSERT_LE(v.volume, M_PI * r * r * L);
+    ASSERT_GE(v.volume, M_PI * (r - e) * (r - e) * L);
+  }
+}
+
+TEST(RodMesh, RefusesDegenerateInput) {
+  EXPECT_THROW(rod_mesh(Vec3::Zero(), Vec3::Zero(), 1, 8), std::invalid_argument);
+  EXPECT_THROW(rod_mesh(Vec3::Zero(), Vec3::UnitX(), 0, 8), std::invalid_argument);
+  EXPECT_THROW(rod_mesh(Vec3::Zero(), Vec3::UnitX(), 1, 2), std::invalid_argument);
+}
+
+// The distance from the centre to the plane of each facet: the sphere shrunk by the chordal error
+// must lie inside every facet plane.
+double min_facet_plane_distance(const geom::TriangleMesh& m, const Vec3& c) {
+  double d = INFINITY;
+  for (const auto& t : m.triangles) {
+    const Vec3 n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).normalized();
+    d = std::min(d, n.dot(m.vertices[t[0]] - c));
+  }
+  return d;
+}
+
+TEST(SphereMesh, RandomSpheresAreValidWithinTheChordalError) {
+  test::RandomGeometry rnd(13);
+  for (int i = 0; i < 30; ++i) {
+    const Vec3 c = rnd.vec(50);
+    const double r = rnd.uniform(0.5, 20), e = r * rnd.uniform(1e-3, 0.05);
+    const int n = sphere_segments(r, e);
+    const geom::TriangleMesh m = sphere_mesh(c, r, n);
+    const MeshValidity v = check_mesh(m);
+    ASSERT_TRUE(v.valid) << i;
+    ASSERT_EQ(v.genus, 0);
+    ASSERT_GE(min_facet_plane_distance(m, c), r - e) << "n = " << n;
+    ASSERT_LE(v.volume, 4.0 / 3.0 * M_PI * r * r * r);
+    ASSERT_GE(v.volume, 4.0 / 3.0 * M_PI * std::pow(r - e, 3));
+  }
+}
+
+TEST(BoxMesh, OrientedBoxesAreValidWithAnalyticVolume) {
+  test::RandomGeometry rnd(14);
+  for (int i = 0; i < 20; ++i) {
+    const Vec3 h(rnd.uniform(0.1, 20), rnd.uniform(0.1, 20), rnd.uniform(0.1, 20));
+    const MeshValidity v = check_mesh(box_mesh(rnd.transform(100), h));
+    ASSERT_TRUE(v.valid);
+    ASSERT_NEAR(v.volume, 8 * h.prod(), 1e-12 * 8 * h.prod());
+  }
+  EXPECT_THROW(box_mesh(Vec3::Zero(), Vec3(1, 0, 1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace screwmesh::mesh

@@ -3,6 +3,7 @@
 #include "cgal_queries.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -130,9 +131,28 @@ bool bounds_a_volume(const geom::TriangleMesh& mesh) {
 }
 
 bool solids_intersect(const geom::TriangleMesh& a, const geom::TriangleMesh& b) {
-  SurfaceMesh sa, sb;
-  if (!build_direct(a, sa) || !build_direct(b, sb)) return true;  // not solids: refuse to clear
-  return PMP::do_intersect(sa, sb);
+  return !intersecting_pairs({a, b}).empty();
+}
+
+std::vector<std::array<int, 2>> intersecting_pairs(const std::vector<geom::TriangleMesh>& solids) {
+  const int n = static_cast<int>(solids.size());
+  std::vector<SurfaceMesh> meshes(n);
+  std::vector<char> ok(n);
+  std::vector<CGAL::Bbox_3> boxes(n);
+  for (int i = 0; i < n; ++i) {
+    ok[i] = build_direct(solids[i], meshes[i]) && CGAL::is_closed(meshes[i]);
+    if (ok[i]) boxes[i] = PMP::bbox(meshes[i]);
+  }
+  const auto volumes = CGAL::parameters::do_overlap_test_of_bounded_sides(true);
+  std::vector<std::array<int, 2>> pairs;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      // A non-solid is never cleared: a collision test must not miss one.
+      const bool hit = !ok[i] || !ok[j] ||
+                       (CGAL::do_overlap(boxes[i], boxes[j]) && PMP::do_intersect(meshes[i], meshes[j], volumes, volumes));
+      if (hit) pairs.push_back({i, j});
+    }
+  return pairs;
 }
 
 }  // namespace screwmesh::mesh::detail

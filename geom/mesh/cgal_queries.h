@@ -1,7 +1,9 @@
 #pragma once
 // Private to screwmesh_mesh: the exact-predicate queries that need CGAL, behind a CGAL-free
 // interface so that only cgal_queries.cpp pays CGAL's compile cost.
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include "screwmesh/geom/triangle_mesh.h"
 
@@ -24,5 +26,8 @@ bool bounds_a_volume(const geom::TriangleMesh& mesh);
 // Whether two closed meshes intersect: their surfaces cross or one lies inside the other
 // (CGAL PMP::do_intersect). Both must be valid closed manifolds.
 bool solids_intersect(const geom::TriangleMesh& a, const geom::TriangleMesh& b);
+
+// The pairs (i, j), i < j, of solids that intersect (as solids_intersect), each built once.
+std::vector<std::array<int, 2>> intersecting_pairs(const std::vector<geom::TriangleMesh>& solids);
 
 }  // namespace screwmesh::mesh::detail

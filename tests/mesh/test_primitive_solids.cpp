@@ -5,6 +5,7 @@
 #include "random_geometry.h"
 #include "screwmesh/mesh/box_mesh.h"
 #include "screwmesh/mesh/chordal_segments.h"
+#include "screwmesh/mesh/lathe_mesh.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/rod_mesh.h"
 #include "screwmesh/mesh/sphere_mesh.h"
@@ -89,6 +90,26 @@ TEST(BoxMesh, OrientedBoxesAreValidWithAnalyticVolume) {
     ASSERT_NEAR(v.volume, 8 * h.prod(), 1e-12 * 8 * h.prod());
   }
   EXPECT_THROW(box_mesh(Vec3::Zero(), Vec3(1, 0, 1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace screwmesh::mesh
+
+namespace screwmesh::mesh {
+namespace {
+
+TEST(LatheMesh, RingIsAValidSolidOfGenusOneWithThePrismVolume) {
+  test::RandomGeometry rnd(15);
+  for (int i = 0; i < 20; ++i) {
+    const double r = rnd.uniform(0.5, 5), R = r + rnd.uniform(0.5, 5), z = rnd.uniform(0.5, 10);
+    const int n = 8 + i;
+    const MeshValidity v = check_mesh(lathe_mesh(rnd.vec(30), rnd.unit(), {{r, 0}, {R, 0}, {R, z}, {r, z}}, n, rnd.uniform(0, 6)));
+    ASSERT_TRUE(v.valid) << i;
+    ASSERT_EQ(v.genus, 1);
+    ASSERT_NEAR(v.volume, 0.5 * n * std::sin(2 * M_PI / n) * (R * R - r * r) * z, 1e-10 * R * R * z);
+  }
+  // A profile touching the axis at one end only is refused.
+  EXPECT_THROW(lathe_mesh(Vec3::Zero(), Vec3::UnitZ(), {{0, 0}, {1, 0}, {1, 1}}, 8), std::invalid_argument);
 }
 
 }  // namespace

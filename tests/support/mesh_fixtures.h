@@ -1,5 +1,5 @@
 #pragma once
-// Small meshes built in the tests, with known volume, orientation and topology.
+// Small meshes built in the mesh tests and benches, with known volume, orientation and topology.
 #include <cmath>
 #include <map>
 

@@ -1,0 +1,49 @@
+#include "screwmesh/mesh/link_collisions.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "cgal_queries.h"
+
+namespace screwmesh::mesh {
+
+std::vector<std::array<int, 2>> colliding_links(const std::array<geom::TriangleMesh, 4>& links) {
+  return detail::intersecting_pairs({links.begin(), links.end()});
+}
+
+ThetaSweep collision_free_theta(const BennettLinkParts& parts, const JointAxesAt& axes_at, int samples,
+                                double begin, double end) {
+  if (samples < 2 || !(end > begin)) throw std::invalid_argument("collision_free_theta: needs samples >= 2, end > begin");
+  ThetaSweep sweep;
+  const bool full = std::abs(end - begin - 2 * M_PI) < 1e-12;
+  const int n = samples;  // on a full turn the sample at `end` would repeat the one at `begin`
+  const double step = full ? (end - begin) / n : (end - begin) / (n - 1);
+  for (int k = 0; k < n; ++k) {
+    const double theta = begin + k * step;
+    sweep.theta.push_back(theta);
+    sweep.collision_free.push_back(colliding_links(posed_links(parts, axes_at(theta))).empty());
+  }
+  // Maximal runs of free samples.
+  std::vector<std::array<int, 2>> runs;
+  for (int k = 0; k < n;) {
+    if (!sweep.collision_free[k]) { ++k; continue; }
+    int l = k;
+    while (l + 1 < n && sweep.collision_free[l + 1]) ++l;
+    runs.push_back({k, l});
+    k = l + 1;
+  }
+  sweep.full_turn = full && runs.size() == 1 && runs[0][0] == 0 && runs[0][1] == n - 1;
+  if (sweep.full_turn) {
+    sweep.free_ranges.push_back({begin, end});
+    return sweep;
+  }
+  const bool wraps = full && runs.size() > 1 && runs.front()[0] == 0 && runs.back()[1] == n - 1;
+  for (std::size_t r = wraps ? 1 : 0; r < runs.size(); ++r) {
+    const bool last_wrapping = wraps && r + 1 == runs.size();
+    const double hi = last_wrapping ? sweep.theta[runs.front()[1]] + 2 * M_PI : sweep.theta[runs[r][1]];
+    sweep.free_ranges.push_back({sweep.theta[runs[r][0]], hi});
+  }
+  return sweep;
+}
+
+}  // namespace screwmesh::mesh

@@ -1,0 +1,154 @@
+// Bennett link parts: valid solids, pins in holes with the clearance, posing, and collisions.
+#include <gtest/gtest.h>
+
+#include "bennett_fixture.h"
+#include "random_geometry.h"
+#include "screwmesh/geom/input_error.h"
+#include "screwmesh/mesh/bennett_link_parts.h"
+#include "screwmesh/mesh/link_collisions.h"
+#include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/mesh/transform_mesh.h"
+
+namespace screwmesh::mesh {
+namespace {
+
+using geom::Vec3;
+
+double line_distance(const geom::Line& a, const geom::Line& b) {
+  return std::max((a.direction - b.direction).norm(), (a.moment - b.moment).norm());
+}
+
+TEST(BennettFixture, LoopCloses) {
+  const auto l = test::DhBennett::from(60, 50 * M_PI / 180, 40);
+  for (double t = 0.05; t < 2 * M_PI; t += 0.3) ASSERT_LT(l.closure_residual(t), 1e-13);
+}
+
+TEST(BennettLinkParts, DefaultPartsAreValidAndAssembleWithTheClearance) {
+  test::RandomGeometry rnd(41);
+  const auto linkage = test::DhBennett::from(60, 50 * M_PI / 180, 40, rnd.transform(30));
+  const double theta = 1.1;
+  const BennettLinkParts parts = bennett_link_parts(linkage.axes(theta));
+  const LinkPartDimensions& d = parts.dimensions;
+  EXPECT_NEAR(d.scale, 80.0 / 60.0, 1e-12);  // the longest link becomes 80 mm
+  EXPECT_NEAR(d.link_lengths[0], 80, 1e-9);
+  EXPECT_NEAR(d.link_lengths[1], 40 * 80.0 / 60.0, 1e-9);
+  EXPECT_NEAR(d.hole_radius - d.pin_radius, 0.3, 1e-15);
+  for (int i = 0; i < 4; ++i) {
+    const MeshValidity v = check_mesh(parts.links[i]);
+    EXPECT_TRUE(v.valid) << "link " << i;
+    EXPECT_EQ(v.components, 1u);
+    EXPECT_EQ(v.genus, 1) << "the hole";
+  }
+  EXPECT_TRUE(colliding_links(parts.links).empty());
+
+  // Shifting one link across its pin's axis by less than the clearance keeps it free; by more
+  // than the clearance (plus the polygons' chordal error) it hits a neighbour.
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 across = geom::any_perpendicular(parts.axes[i].direction);
+    for (const double shift : {0.2, 0.45}) {
+      auto moved = parts.links;
+      moved[i] = transform_mesh(moved[i], geom::RigidTransform::translation_along(across, shift));
+      const auto hits = colliding_links(moved);
+      EXPECT_EQ(hits.empty(), shift < 0.3) << "link " << i << " shifted " << shift;
+      for (const auto& p : hits) EXPECT_TRUE(p[0] == i || p[1] == i);
+    }
+  }
+}
+
+TEST(BennettLinkParts, PosedLinksFollowTheirJointAxes) {
+  const auto linkage = test::DhBennett::from(50, 70 * M_PI / 180, 45);
+  LinkPartOptions o;
+  o.chordal_error = 0.2;
+  const BennettLinkParts parts = bennett_link_parts(linkage.axes(0.7), o);
+  for (double theta : {0.2, 2.0, 3.9, 5.5}) {
+    const auto axes = linkage.axes(theta);
+    for (int i = 0; i < 4; ++i) {
+      const geom::RigidTransform m = link_motion(parts, i, axes);
+      // m carries the link's two build-pose axes (in mm) onto the axes at θ.
+      for (int k : {i, (i + 1) % 4}) {
+        const geom::Line built{parts.axes[k].direction, parts.dimensions.scale * parts.axes[k].moment};
+        const geom::Line target{axes[k].direction, parts.dimensions.scale * axes[k].moment};
+        ASSERT_LT(line_distance(m.apply(built), target), 1e-9 * parts.dimensions.scale * 50);
+      }
+    }
+    const auto posed = posed_links(parts, axes);
+    for (int i = 0; i < 4; ++i)
+      ASSERT_NEAR(check_mesh(posed[i]).volume, check_mesh(parts.links[i]).volume, 1e-9 * check_mesh(parts.links[i]).volume);
+  }
+}
+
+TEST(BennettLinkParts, ThetaSweepReportsTheFreeRange) {
+  const auto linkage = test::DhBennett::from(60, 50 * M_PI / 180, 40);
+  LinkPartOptions o;
+  o.chordal_error = 0.2;
+  const BennettLinkParts parts = bennett_link_parts(linkage.axes(1.0), o);
+  const ThetaSweep sweep = collision_free_theta(parts, [&](double t) { return linkage.axes(t); }, 36);
+  ASSERT_EQ(sweep.theta.size(), 36u);
+  ASSERT_FALSE(sweep.free_ranges.empty());
+  int free = 0;
+  for (char f : sweep.collision_free) free += f;
+  for (const auto& r : sweep.free_ranges) {
+    std::printf("free theta range: [%.1f, %.1f] deg\n", r[0] * 180 / M_PI, r[1] * 180 / M_PI);
+    ASSERT_LE(r[0], r[1]);
+  }
+  EXPECT_GT(free, 0);
+  EXPECT_EQ(sweep.full_turn, free == 36);
+}
+
+TEST(BennettLinkParts, RandomBennettDesignsGiveValidPartsAndAFreeRange) {
+  test::RandomGeometry rnd(42);
+  for (int k = 0; k < 20; ++k) {
+    const double a = rnd.uniform(20, 100), alpha = rnd.uniform(0.3, 2.8);
+    // b close to a makes β close to α: a linkage folded flat over most of its turn.
+    const double b = a * rnd.uniform(0.4, 0.85);
+    const auto linkage = test::DhBennett::from(a, alpha, b, rnd.transform(100));
+    LinkPartOptions o;
+    o.chordal_error = 0.25;
+    const BennettLinkParts parts = bennett_link_parts(linkage.axes(rnd.uniform(0, 2 * M_PI)), o);
+    for (int i = 0; i < 4; ++i) ASSERT_TRUE(check_mesh(parts.links[i]).valid) << k << " link " << i;
+    // Somewhere on the turn the four parts clear one another.
+    const ThetaSweep sweep = collision_free_theta(parts, [&](double t) { return linkage.axes(t); }, 8);
+    ASSERT_FALSE(sweep.free_ranges.empty()) << k;
+  }
+}
+
+TEST(BennettLinkParts, RandomAxesGiveValidParts) {
+  test::RandomGeometry rnd(43);
+  int built = 0;
+  while (built < 50) {
+    std::array<geom::Line, 4> axes;
+    for (auto& l : axes) l = rnd.line(40);
+    LinkPartOptions o;
+    o.chordal_error = 0.6;
+    BennettLinkParts parts;
+    try {
+      parts = bennett_link_parts(axes, o);
+    } catch (const geom::InputError&) {
+      continue;  // consecutive axes too close for bosses at this size
+    }
+    for (int i = 0; i < 4; ++i) ASSERT_TRUE(check_mesh(parts.links[i]).valid) << built << " link " << i;
+    ++built;
+  }
+}
+
+TEST(BennettLinkParts, RefusesParallelOrMeetingAxesAndTightHoles) {
+  const auto x = geom::Line::from_point_direction(Vec3::Zero(), Vec3::UnitX());
+  std::array<geom::Line, 4> axes{x, geom::Line::from_point_direction(Vec3(0, 0, 10), Vec3::UnitX()),
+                                 geom::Line::from_point_direction(Vec3(10, 0, 10), Vec3::UnitY()),
+                                 geom::Line::from_point_direction(Vec3(0, 10, 0), Vec3::UnitZ())};
+  try {
+    bennett_link_parts(axes);
+    FAIL();
+  } catch (const geom::InputError& e) {
+    EXPECT_EQ(e.field_path, "joint_axes[0]");
+  }
+  axes[1] = geom::Line::from_point_direction(Vec3(5, 0, 0), Vec3::UnitY());  // meets axis 0
+  EXPECT_THROW(bennett_link_parts(axes), geom::InputError);
+  const auto linkage = test::DhBennett::from(60, 0.9, 40);
+  LinkPartOptions o;
+  o.clearance = 4.0;
+  EXPECT_THROW(bennett_link_parts(linkage.axes(1.0), o), geom::InputError);
+}
+
+}  // namespace
+}  // namespace screwmesh::mesh

@@ -1,0 +1,24 @@
+# screwmesh_export: mesh files in and out. Writes STL (binary, ASCII), OBJ+MTL, PLY (binary) and
+# glTF binary through assimp, 3MF through lib3mf (assimp 5.2's 3MF writer loses names, colours and
+# precision) re-packed by libzip; reads every one of them back through assimp. No library type
+# crosses the public headers.
+find_package(assimp 5.2 REQUIRED)  # not 5.2.5: Debian's config reports 5.2.4 and an exact request fails
+# lib3mf 1.8 (Debian lib3mf-dev) has no CMake config; its shared library is all we need.
+find_path(LIB3MF_INCLUDE_DIR Model/COM/NMR_DLLInterfaces.h PATH_SUFFIXES lib3mf REQUIRED)
+find_library(LIB3MF_LIBRARY NAMES 3MF lib3MF REQUIRED)
+# libzip re-packs lib3mf's output without ZIP64 fields, which assimp 5.2 cannot open (write_3mf.cpp).
+# pkg-config, not find_package: Debian's libzip CMake config requires the zipcmp tools to be installed.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
+add_library(screwmesh_lib3mf INTERFACE)
+target_include_directories(screwmesh_lib3mf SYSTEM INTERFACE ${LIB3MF_INCLUDE_DIR})
+target_link_libraries(screwmesh_lib3mf INTERFACE ${LIB3MF_LIBRARY})
+
+file(GLOB SCREWMESH_EXPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(screwmesh_export ${SCREWMESH_EXPORT_SOURCES})
+add_library(screwmesh::export ALIAS screwmesh_export)
+target_include_directories(screwmesh_export PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(screwmesh_export PUBLIC screwmesh_geom
+  PRIVATE assimp::assimp screwmesh_lib3mf PkgConfig::LIBZIP screwmesh_warnings)

@@ -1,0 +1,34 @@
+#pragma once
+// AtomicOutput: files written under temporary names beside their final paths and renamed into
+// place together by commit(), so that a failed write leaves neither a partial file nor a stray
+// temporary (rename within one directory is atomic on POSIX file systems).
+#include <filesystem>
+#include <utility>
+#include <vector>
+
+namespace screwmesh::io {
+
+class AtomicOutput {
+ public:
+  AtomicOutput() = default;
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  // Without commit(), every temporary is removed.
+  ~AtomicOutput();
+
+  // A fresh temporary path in final_path's directory (".NAME.tmp-PID-N"), renamed to final_path
+  // on commit(). Asking twice for the same final path gives the same temporary.
+  std::filesystem::path temporary_for(const std::filesystem::path& final_path);
+
+  // Renames every temporary onto its final path, in the order they were asked for. When one
+  // rename fails it removes the temporaries and the files this commit already put in place,
+  // then throws ExportError naming the path.
+  void commit();
+
+ private:
+  void discard() noexcept;
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;  // (temporary, final)
+  bool committed_ = false;
+};
+
+}  // namespace screwmesh::io

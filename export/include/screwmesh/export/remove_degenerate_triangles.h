@@ -1,0 +1,18 @@
+#pragma once
+// remove_degenerate_triangles: the mesh a file may hold. Every format stores 32-bit floats, so a
+// triangle is judged on its corners rounded to float, as the file will hold them.
+#include <string_view>
+
+#include "screwmesh/geom/triangle_mesh.h"
+
+namespace screwmesh::io {
+
+// Returns mesh without its triangles that repeat a vertex index (no surface, no normal; dropping
+// one keeps a closed mesh closed) and without the vertices no triangle uses. Throws ExportError
+// naming part_name and the triangle when a triangle has three distinct indices but zero area in
+// float coordinates (a T-junction or a doubled vertex: removing it would open the mesh), when an
+// index is out of range, or when a coordinate is not finite.
+geom::TriangleMesh remove_degenerate_triangles(const geom::TriangleMesh& mesh,
+                                               std::string_view part_name);
+
+}  // namespace screwmesh::io

@@ -1,0 +1,94 @@
+#include "screwmesh/export/write_mesh.h"
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <assimp/DefaultIOSystem.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
+
+#include "assimp_scene.h"
+#include "screwmesh/export/export_error.h"
+#include "screwmesh/export/remove_degenerate_triangles.h"
+#include "write_3mf.h"
+
+namespace screwmesh::io {
+namespace {
+
+// Sends every file an assimp writer opens for writing (OBJ opens two) to its temporary name, so
+// that a writer that fails half-way leaves only temporaries, which `out` removes.
+class StagingIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  explicit StagingIOSystem(AtomicOutput& out) : out_(out) {}
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    const std::string m = mode ? mode : "rb";
+    if (m.find('w') == std::string::npos && m.find('a') == std::string::npos)
+      return DefaultIOSystem::Open(file, mode);
+    return DefaultIOSystem::Open(out_.temporary_for(file).c_str(), mode);
+  }
+
+ private:
+  AtomicOutput& out_;
+};
+
+const char* assimp_format_id(MeshFormat f) {
+  switch (f) {
+    case MeshFormat::stl_binary: return "stlb";
+    case MeshFormat::stl_ascii: return "stl";
+    case MeshFormat::obj: return "obj";
+    case MeshFormat::ply: return "plyb";
+    case MeshFormat::glb: return "glb2";
+    case MeshFormat::threemf: break;
+  }
+  return nullptr;
+}
+
+std::vector<geom::Part> cleaned(std::span<const geom::Part> parts, const std::filesystem::path& path) {
+  if (parts.empty()) throw ExportError(path.string() + ": no parts to write");
+  std::set<std::string> names;
+  std::vector<geom::Part> out;
+  out.reserve(parts.size());
+  for (const geom::Part& part : parts) {
+    if (part.name.empty()) throw ExportError(path.string() + ": a part has no name");
+    if (!names.insert(part.name).second)
+      throw ExportError(path.string() + ": two parts are named '" + part.name + "'");
+    if (!part.color.allFinite()) throw ExportError("part '" + part.name + "': colour is not finite");
+    geom::Part c{part.name, remove_degenerate_triangles(part.mesh, part.name), part.color};
+    if (c.mesh.empty()) throw ExportError("part '" + part.name + "': no triangle to write");
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+void write_with_assimp(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
+                       AtomicOutput& out) {
+  const NormalStyle normals =
+      f == MeshFormat::stl_binary || f == MeshFormat::stl_ascii ? NormalStyle::facet : NormalStyle::crease;
+  // The root node must not share a part's name: glTF readers rename one of two equal node names.
+  std::string root = path.stem().string();
+  if (std::ranges::any_of(parts, [&](const geom::Part& p) { return p.name == root; })) root += "-scene";
+  const auto scene = make_assimp_scene(parts, root, normals, file_units_per_millimetre(f));
+  Assimp::Exporter exporter;
+  exporter.SetIOHandler(new StagingIOSystem(out));  // the exporter owns and deletes it
+  if (exporter.Export(scene.get(), assimp_format_id(f), path.string()) != AI_SUCCESS)
+    throw ExportError(path.string() + ": " + exporter.GetErrorString());
+}
+
+}  // namespace
+
+void write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
+                AtomicOutput& out) {
+  const std::vector<geom::Part> ready = cleaned(parts, path);
+  if (f == MeshFormat::threemf) write_3mf(ready, out.temporary_for(path));
+  else write_with_assimp(ready, path, f, out);
+}
+
+void write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f) {
+  AtomicOutput out;
+  write_mesh(parts, path, f, out);
+  out.commit();
+}
+
+}  // namespace screwmesh::io

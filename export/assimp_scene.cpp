@@ -6,15 +6,12 @@
 
 #include <assimp/material.h>
 
+#include "float_precision.h"
+
 namespace screwmesh::io {
 namespace {
 
 using geom::Vec3;
-
-// Positions as the file stores them (float), so that a normal is the normal of the stored facet.
-Vec3 stored(const Vec3& p, double scale) {
-  return {double(float(p.x() * scale)), double(float(p.y() * scale)), double(float(p.z() * scale))};
-}
 
 aiVector3D to_ai(const Vec3& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
 
@@ -32,7 +29,7 @@ void fill_facet(const geom::TriangleMesh& m, double scale, aiMesh& out) {
   out.mFaces = new aiFace[nt];
   for (unsigned t = 0; t < nt; ++t) {
     Vec3 p[3];
-    for (int k = 0; k < 3; ++k) p[k] = stored(m.vertices[m.triangles[t][k]], scale);
+    for (int k = 0; k < 3; ++k) p[k] = stored_as_float(m.vertices[m.triangles[t][k]], scale);
     const aiVector3D n = to_ai((p[1] - p[0]).cross(p[2] - p[0]).normalized());
     for (unsigned k = 0; k < 3; ++k) {
       out.mVertices[3 * t + k] = to_ai(p[k]);
@@ -52,7 +49,7 @@ void fill_crease(const geom::TriangleMesh& m, double scale, aiMesh& out) {
   std::vector<std::uint32_t> start(nv + 1, 0), incident(3 * nt);
   for (std::size_t t = 0; t < nt; ++t) {
     Vec3 p[3];
-    for (int k = 0; k < 3; ++k) p[k] = stored(m.vertices[m.triangles[t][k]], scale);
+    for (int k = 0; k < 3; ++k) p[k] = stored_as_float(m.vertices[m.triangles[t][k]], scale);
     face_n[t] = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
     for (int k = 0; k < 3; ++k) {
       const Vec3 e1 = p[(k + 1) % 3] - p[k], e2 = p[(k + 2) % 3] - p[k];
@@ -84,7 +81,7 @@ void fill_crease(const geom::TriangleMesh& m, double scale, aiMesh& out) {
         if (normal == n) found = i;
       if (found == ~0u) {
         found = unsigned(pos.size());
-        pos.push_back(to_ai(stored(m.vertices[v], scale)));
+        pos.push_back(to_ai(stored_as_float(m.vertices[v], scale)));
         nrm.push_back(n);
         made[v].emplace_back(n, found);
       }

@@ -52,7 +52,7 @@ geom::Vec3 diffuse_colour(const aiScene& scene, const aiMesh& mesh) {
   aiColor4D c;
   if (mesh.mMaterialIndex < scene.mNumMaterials &&
       scene.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
-    return {c.r, c.g, c.b};
+    return geom::Vec3(c.r, c.g, c.b);
   return geom::Part{}.color;
 }
 

@@ -4,14 +4,11 @@
 #include <limits>
 #include <string>
 
+#include "float_precision.h"
 #include "screwmesh/export/export_error.h"
 
 namespace screwmesh::io {
 namespace {
-
-geom::Vec3 as_stored(const geom::Vec3& p) {
-  return {double(float(p.x())), double(float(p.y())), double(float(p.z()))};
-}
 
 [[noreturn]] void refuse(std::string_view part, std::size_t t, const std::string& why) {
   throw ExportError("part '" + std::string(part) + "': triangle " + std::to_string(t) + " " + why);
@@ -31,9 +28,9 @@ geom::TriangleMesh remove_degenerate_triangles(const geom::TriangleMesh& mesh,
     for (std::uint32_t i : tri)
       if (i >= n) refuse(part_name, t, "has vertex index " + std::to_string(i) + " of " + std::to_string(n));
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) continue;
-    const geom::Vec3 a = as_stored(mesh.vertices[tri[0]]);
-    const geom::Vec3 b = as_stored(mesh.vertices[tri[1]]);
-    const geom::Vec3 c = as_stored(mesh.vertices[tri[2]]);
+    const geom::Vec3 a = stored_as_float(mesh.vertices[tri[0]]);
+    const geom::Vec3 b = stored_as_float(mesh.vertices[tri[1]]);
+    const geom::Vec3 c = stored_as_float(mesh.vertices[tri[2]]);
     if (!a.allFinite() || !b.allFinite() || !c.allFinite())
       refuse(part_name, t, "has a coordinate that is not a finite float");
     if ((b - a).cross(c - a).squaredNorm() == 0.0)

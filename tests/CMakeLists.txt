@@ -25,3 +25,8 @@ endforeach()
 if(SCREWMESH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# The export suite also reads 3MF with lib3mf, the 3MF consortium's library, independently of
+# the assimp reader under test.
+if(TARGET export_tests AND TARGET screwmesh_lib3mf)
+  target_link_libraries(export_tests PRIVATE screwmesh_lib3mf)
+endif()

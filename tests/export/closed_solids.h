@@ -1,12 +1,14 @@
 #pragma once
-// Closed, outward-oriented test solids (cube, icosphere, torus) and the mesh measures the export
-// tests compare: bounding box, closedness (every directed edge once, its reverse once).
+// Closed, outward-oriented test solids (cube, icosphere, torus) placed anywhere, and the mesh
+// measures the export tests compare: bounding box, closedness (every directed edge once, its
+// reverse once), signed volume.
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <utility>
 
+#include "../mesh/mesh_fixtures.h"  // box_mesh, torus_mesh, appended: the mesh suite's solids
 #include "screwmesh/geom/triangle_mesh.h"
 
 namespace screwmesh::test {
@@ -14,14 +16,15 @@ namespace screwmesh::test {
 using geom::TriangleMesh;
 using geom::Vec3;
 
-// An axis-aligned box of edge `size` centred at c, 12 triangles.
-inline TriangleMesh cube(double size, const Vec3& c) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back(c + 0.5 * size * Vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+// The mesh m moved by c.
+inline TriangleMesh translated(TriangleMesh m, const Vec3& c) {
+  for (auto& v : m.vertices) v += c;
   return m;
+}
+
+// An axis-aligned cube of edge `size` centred at c, 12 triangles.
+inline TriangleMesh cube(double size, const Vec3& c) {
+  return box_mesh(c - Vec3::Constant(size / 2), Vec3::Constant(size));
 }
 
 // An icosahedron subdivided `levels` times and projected onto the sphere (20·4^levels triangles).
@@ -57,20 +60,7 @@ inline TriangleMesh icosphere(double radius, const Vec3& c, int levels) {
 
 // A torus about the z axis through c: tube radius r around a circle of radius R, nu × nv quads.
 inline TriangleMesh torus(double R, double r, const Vec3& c, int nu, int nv) {
-  TriangleMesh m;
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const double u = 2 * std::numbers::pi * i / nu, w = 2 * std::numbers::pi * j / nv;
-      m.vertices.push_back(c + Vec3((R + r * std::cos(w)) * std::cos(u), (R + r * std::cos(w)) * std::sin(u),
-                                    r * std::sin(w)));
-    }
-  auto id = [&](int i, int j) { return std::uint32_t(((i + nu) % nu) * nv + (j + nv) % nv); };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
+  return translated(torus_mesh(R, r, nu, nv), c);
 }
 
 struct Box {

@@ -2,6 +2,8 @@
 // A scratch directory per test and the three-part scene the export tests write.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,12 @@ inline std::vector<geom::Part> three_parts() {
   return {{"cube-1", cube(10.0 / 3.0, Vec3(1.1, -2.3, 0.7)), Vec3(0.8, 0.1, 0.1)},
           {"icosphere", icosphere(7.123456789, Vec3(20.2, 3.3, -1.01), 3), Vec3(0.1, 0.6, 0.2)},
           {"torus", torus(12.5, 3.1, Vec3(-40.3, 7.7, 2.9), 48, 24), Vec3(0.2, 0.3, 0.9)}};
+}
+
+// The whole file as bytes.
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 class ScratchDir : public ::testing::Test {

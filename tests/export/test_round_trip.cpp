@@ -33,13 +33,7 @@ TEST_P(RoundTrip, AssemblyKeepsPartsCountsBoxesAndClosedness) {
     ASSERT_EQ(back.size(), 1u);
     EXPECT_EQ(back[0].name, "assembly");
     TriangleMesh all;
-    std::size_t closed_components = 0;
-    for (const auto& p : parts) {
-      const auto base = std::uint32_t(all.vertices.size());
-      all.vertices.insert(all.vertices.end(), p.mesh.vertices.begin(), p.mesh.vertices.end());
-      for (auto t : p.mesh.triangles) all.triangles.push_back({base + t[0], base + t[1], base + t[2]});
-      ++closed_components;
-    }
+    for (const auto& p : parts) all = appended(all, p.mesh);
     EXPECT_EQ(back[0].mesh.triangle_count(), all.triangle_count());
     EXPECT_EQ(back[0].mesh.vertices.size(), all.vertices.size());  // welded: no corner left apart
     EXPECT_LT(box_distance(bounding_box(back[0].mesh), bounding_box(all)), 1e-6);

@@ -1,0 +1,106 @@
+// The glTF binary file: lengths in metres (glTF's unit) so that viewers show true size, one node,
+// mesh and material per part, no abort in assimp's glb2 writer on the scenes we write (assimp issue
+// 4727: a double-typed material property trips a rapidjson assertion), and the Khronos validator
+// reports no error and no warning.
+#include <cstdio>
+#include <cstring>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "export_fixture.h"
+#include "screwmesh/export/import_mesh.h"
+#include "screwmesh/export/write_mesh.h"
+
+namespace screwmesh::test {
+namespace {
+
+// The JSON chunk of a .glb (header: magic, version, length; chunk: length, type "JSON").
+nlohmann::json glb_json(const std::filesystem::path& p) {
+  const std::string bytes = slurp(p);
+  std::uint32_t word[5];
+  std::memcpy(word, bytes.data(), sizeof word);
+  EXPECT_EQ(word[0], 0x46546C67u);  // "glTF"
+  EXPECT_EQ(word[1], 2u);
+  EXPECT_EQ(word[2], bytes.size());
+  EXPECT_EQ(word[4], 0x4E4F534Au);  // "JSON"
+  return nlohmann::json::parse(bytes.substr(20, word[3]));
+}
+
+// Runs scripts/validate_gltf.js; its exit code (3: validator not installed, -1: no node).
+int run_validator(const std::filesystem::path& file, std::string& output) {
+  if (std::system("node --version > /dev/null 2>&1") != 0) return -1;
+  const std::string cmd = "node '" SCREWMESH_SOURCE_DIR "/scripts/validate_gltf.js' '" + file.string() + "' 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
+}
+
+class Glb : public ScratchDir {};
+
+TEST_F(Glb, PositionsAreInMetresAndEveryPartHasANodeMeshAndColour) {
+  const auto parts = three_parts();
+  const auto path = dir / "assembly.glb";
+  io::write_mesh(parts, path, io::MeshFormat::glb);
+  const auto j = glb_json(path);
+  ASSERT_EQ(j["meshes"].size(), parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    SCOPED_TRACE(parts[i].name);
+    const auto& mesh = j["meshes"][i];
+    EXPECT_EQ(mesh["name"], parts[i].name);
+    const auto& primitive = mesh["primitives"][0];
+    EXPECT_TRUE(primitive["attributes"].contains("NORMAL"));
+    const auto& position = j["accessors"][primitive["attributes"]["POSITION"].get<int>()];
+    const Box box = bounding_box(parts[i].mesh);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(position["max"][k].get<double>(), 1e-3 * box.hi[k], 1e-9);
+      EXPECT_NEAR(position["min"][k].get<double>(), 1e-3 * box.lo[k], 1e-9);
+    }
+    const auto& pbr = j["materials"][primitive["material"].get<int>()]["pbrMetallicRoughness"];
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(pbr["baseColorFactor"][k].get<double>(), parts[i].color[k], 1e-7);
+    EXPECT_EQ(pbr["metallicFactor"], 0.0);
+  }
+  int named_nodes = 0;
+  for (const auto& node : j["nodes"])
+    for (const auto& p : parts) named_nodes += node.value("name", "") == p.name && node.contains("mesh");
+  EXPECT_EQ(named_nodes, int(parts.size()));
+}
+
+TEST_F(Glb, AwkwardNamesAndSinglePartsWriteAndReadBack) {
+  // Names that stress the JSON writer: quotes, backslashes, non-ASCII, a name equal to the file's.
+  const std::vector<geom::Part> parts = {
+      {"link-1 \"quoted\" \\ back", cube(1.0, Vec3(0, 0, 0)), Vec3(1, 1, 1)},
+      {"cylindroïde-β", icosphere(1.0, Vec3(3, 0, 0), 1), Vec3(0, 0, 0)},
+      {"awkward", torus(2.0, 0.5, Vec3(-5, 0, 0), 12, 8), Vec3(0.5, 0.25, 0.125)}};
+  const auto path = dir / "awkward.glb";
+  io::write_mesh(parts, path, io::MeshFormat::glb);
+  const auto back = io::import_parts(path);
+  ASSERT_EQ(back.size(), parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) EXPECT_EQ(back[i].name, parts[i].name);
+}
+
+TEST_F(Glb, KhronosValidatorFindsNoErrorOrWarning) {
+  const auto parts = three_parts();
+  std::vector<std::filesystem::path> files = {dir / "assembly.glb"};
+  io::write_mesh(parts, files[0], io::MeshFormat::glb);
+  for (const auto& p : parts) {
+    files.push_back(dir / (p.name + ".glb"));
+    io::write_mesh(std::span(&p, 1), files.back(), io::MeshFormat::glb);
+  }
+  for (const auto& f : files) {
+    std::string out;
+    const int code = run_validator(f, out);
+    if (code == -1) GTEST_SKIP() << "node is not installed";
+    if (code == 3) GTEST_SKIP() << "gltf-validator is not installed: npm install --prefix .node gltf-validator";
+    ASSERT_EQ(code, 0) << out;
+    const auto report = nlohmann::json::parse(out);
+    EXPECT_EQ(report["errors"], 0) << out;
+    EXPECT_EQ(report["warnings"], 0) << out;
+  }
+}
+
+}  // namespace
+}  // namespace screwmesh::test

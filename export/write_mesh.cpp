@@ -78,17 +78,21 @@ void write_with_assimp(std::span<const geom::Part> parts, const std::filesystem:
 
 }  // namespace
 
-void write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
-                AtomicOutput& out) {
+std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
+                       AtomicOutput& out) {
   const std::vector<geom::Part> ready = cleaned(parts, path);
   if (f == MeshFormat::threemf) write_3mf(ready, out.temporary_for(path));
   else write_with_assimp(ready, path, f, out);
+  std::size_t triangles = 0;
+  for (const geom::Part& p : ready) triangles += p.mesh.triangle_count();
+  return triangles;
 }
 
-void write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f) {
+std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f) {
   AtomicOutput out;
-  write_mesh(parts, path, f, out);
+  const std::size_t triangles = write_mesh(parts, path, f, out);
   out.commit();
+  return triangles;
 }
 
 }  // namespace screwmesh::io

@@ -4,6 +4,7 @@
 // reports no error and no warning.
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
@@ -28,10 +29,13 @@ nlohmann::json glb_json(const std::filesystem::path& p) {
   return nlohmann::json::parse(bytes.substr(20, word[3]));
 }
 
-// Runs scripts/validate_gltf.js; its exit code (3: validator not installed, -1: no node).
-int run_validator(const std::filesystem::path& file, std::string& output) {
+// Runs scripts/validate_gltf.js on files (one node start: ~2 s); its exit code (3: validator not
+// installed, -1: no node) and output, one JSON line per file.
+int run_validator(const std::vector<std::filesystem::path>& files, std::string& output) {
   if (std::system("node --version > /dev/null 2>&1") != 0) return -1;
-  const std::string cmd = "node '" SCREWMESH_SOURCE_DIR "/scripts/validate_gltf.js' '" + file.string() + "' 2>&1";
+  std::string cmd = "node '" SCREWMESH_SOURCE_DIR "/scripts/validate_gltf.js'";
+  for (const auto& f : files) cmd += " '" + f.string() + "'";
+  cmd += " 2>&1";
   FILE* pipe = ::popen(cmd.c_str(), "r");
   char buffer[4096];
   while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
@@ -90,16 +94,19 @@ TEST_F(Glb, KhronosValidatorFindsNoErrorOrWarning) {
     files.push_back(dir / (p.name + ".glb"));
     io::write_mesh(std::span(&p, 1), files.back(), io::MeshFormat::glb);
   }
-  for (const auto& f : files) {
-    std::string out;
-    const int code = run_validator(f, out);
-    if (code == -1) GTEST_SKIP() << "node is not installed";
-    if (code == 3) GTEST_SKIP() << "gltf-validator is not installed: npm install --prefix .node gltf-validator";
-    ASSERT_EQ(code, 0) << out;
-    const auto report = nlohmann::json::parse(out);
-    EXPECT_EQ(report["errors"], 0) << out;
-    EXPECT_EQ(report["warnings"], 0) << out;
+  std::string out;
+  const int code = run_validator(files, out);
+  if (code == -1) GTEST_SKIP() << "node is not installed";
+  if (code == 3) GTEST_SKIP() << "gltf-validator is not installed: npm install --prefix .node gltf-validator";
+  ASSERT_EQ(code, 0) << out;
+  std::istringstream lines(out);
+  std::size_t reports = 0;
+  for (std::string line; std::getline(lines, line); ++reports) {
+    const auto report = nlohmann::json::parse(line);
+    EXPECT_EQ(report["errors"], 0) << line;
+    EXPECT_EQ(report["warnings"], 0) << line;
   }
+  EXPECT_EQ(reports, files.size());
 }
 
 }  // namespace

@@ -16,11 +16,12 @@ namespace screwmesh::io {
 // (assimp's STL writer averages the vertex normals of a facet); OBJ, PLY and glTF get
 // angle-weighted vertex normals split at creases of more than 30°; 3MF has no normals. OBJ also
 // writes path with extension .mtl. Staged into `out`: nothing appears until out.commit().
-// Throws ExportError: empty or duplicate part names, no parts, degenerate geometry, write failure.
-void write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
-                AtomicOutput& out);
+// Returns the number of triangles written. Throws ExportError: empty or duplicate part names, no
+// parts, degenerate geometry, write failure.
+std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
+                       AtomicOutput& out);
 
 // The same, committed at once: on failure neither a partial file nor a temporary is left.
-void write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f);
+std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f);
 
 }  // namespace screwmesh::io

@@ -1,0 +1,34 @@
+#pragma once
+// write_part_files: the per-part files and the assembly file of a scene, in several formats.
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "screwmesh/export/atomic_output.h"
+#include "screwmesh/export/mesh_format.h"
+#include "screwmesh/geom/triangle_mesh.h"
+
+namespace screwmesh::io {
+
+// One file written, for the run manifest (CONTRACT.md: path, part, format, triangles).
+struct WrittenFile {
+  std::filesystem::path path;  // as written: dir / file_name(...)
+  std::string part;            // the part's name, or the assembly's
+  MeshFormat format;
+  std::size_t triangles;       // triangles in the file (after remove_degenerate_triangles)
+};
+
+// The file name of `stem` in format f: stem (characters other than letters, digits, '.', '_' and
+// '-' replaced by '_') + "-ascii" for ASCII STL + extension(f). The .mtl of an OBJ is beside it.
+std::string file_name(const std::string& stem, MeshFormat f);
+
+// Writes each part alone to dir/file_name(part.name, f) and, when assembly_name is not empty, all
+// parts together to dir/file_name(assembly_name, f), for every f in formats (write_mesh).
+// Staged in `out`: nothing appears until out.commit(). Throws ExportError (also when two files
+// would get the same name).
+std::vector<WrittenFile> write_part_files(std::span<const geom::Part> parts, const std::filesystem::path& dir,
+                                          std::span<const MeshFormat> formats, const std::string& assembly_name,
+                                          AtomicOutput& out);
+
+}  // namespace screwmesh::io

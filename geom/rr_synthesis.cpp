@@ -1,0 +1,177 @@
+#include "screwmesh/geom/rr_synthesis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "screwmesh/geom/common_normal.h"
+#include "screwmesh/geom/dyad_polish.h"
+#include "screwmesh/geom/input_error.h"
+#include "screwmesh/geom/three_pose_motion.h"
+
+namespace screwmesh::geom {
+
+namespace {
+
+// Below these a rotation angle (radians) or a slide (relative to the task length) is zero.
+constexpr double kMinAngle = 1e-10;
+constexpr double kMinSlide = 1e-12;
+
+std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2e", x);
+  return buf;
+}
+
+// The task as the solver sees it, with the words its messages use.
+struct Task {
+  std::array<RigidTransform, 3> d;        // D12, D13, D23
+  std::array<std::string, 3> field;       // the input field to blame for each pair
+  std::array<std::string, 3> pair;        // "positions 1 and 2", ...
+};
+
+void refuse_pairs(const Task& task, const std::array<FiniteScrew, 3>& s, double length) {
+  for (int k = 0; k < 3; ++k) {
+    if (s[k].kind == ScrewKind::identity || (s[k].angle <= kMinAngle && s[k].translation <= kMinSlide * length))
+      throw InputError(task.field[k], task.pair[k] + " are the same position: three distinct positions are needed");
+    if (s[k].kind == ScrewKind::translation || s[k].angle <= kMinAngle)
+      throw InputError(task.field[k], task.pair[k] + " differ by a pure translation (rotation " +
+                                          sci(s[k].angle) + " rad): " +
+                                          (k < 2 ? "the relative screw has no axis"
+                                                 : "S12 and S13 rotate about parallel axes"));
+  }
+}
+
+BennettDimensions bennett_dimensions(const RRDyad& gw, const RRDyad& hv) {
+  const DualNumber crank = common_normal(gw.fixed_axis, gw.moving_axis).angle;
+  const DualNumber crank2 = common_normal(hv.fixed_axis, hv.moving_axis).angle;
+  const DualNumber ground = common_normal(gw.fixed_axis, hv.fixed_axis).angle;
+  const DualNumber coupler = common_normal(gw.moving_axis, hv.moving_axis).angle;
+  BennettDimensions b;
+  b.r = std::abs(crank.du);
+  b.rho = crank.re;
+  b.p = std::abs(ground.du);
+  b.xi = ground.re;
+  b.crank_mismatch = b.r - std::abs(crank2.du);
+  b.link_mismatch = b.p - std::abs(coupler.du);
+  // opposite twists are equal up to orientation: compare sines and |cosines|
+  b.twist_mismatch = std::max(std::abs(std::sin(crank.re) - std::sin(crank2.re)),
+                              std::abs(std::sin(ground.re) - std::sin(coupler.re)));
+  b.ratio_residual = std::sin(b.rho) / b.r - std::sin(b.xi) / b.p;
+  return b;
+}
+
+// A finite screw seen in other coordinates (orientation kept, unlike from_transform at θ = π).
+FiniteScrew in_frame(const FiniteScrew& s, const RigidTransform& to) {
+  const Line l = to.apply(s.axis_line());
+  return {l.direction, l.point(), s.angle, s.translation, s.kind};
+}
+
+RRDyad oriented_like(RRDyad d, const RRDyad& ref) {
+  if (d.fixed_axis.direction.dot(ref.fixed_axis.direction) < 0.0) d.fixed_axis = d.fixed_axis.reversed();
+  if (d.moving_axis.direction.dot(ref.moving_axis.direction) < 0.0) d.moving_axis = d.moving_axis.reversed();
+  return d;
+}
+
+RRSynthesis solve(const Task& task) {
+  RRSynthesis out;
+  std::array<FiniteScrew, 3> s;
+  for (int k = 0; k < 3; ++k) s[k] = FiniteScrew::from_transform(task.d[k]);
+  const double length = std::max({std::abs(s[0].translation), std::abs(s[1].translation),
+                                  std::abs(s[2].translation),
+                                  (s[0].point - s[1].point).norm()});
+  refuse_pairs(task, s, length);
+
+  const Vec3 n = s[0].axis.cross(s[1].axis);
+  if (n.norm() < TwoScrewCylindroid::kMinSinDelta)
+    throw InputError(task.field[1], "S12 and S13 are parallel (sin δ = " + sci(n.norm()) +
+                                        "): their 2-system holds a pure translation and no Bennett linkage reaches the task");
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(s[k].translation) <= kMinSlide * length)
+      throw InputError(task.field[k], "zero slide between " + task.pair[k] + " (t = " +
+                                          sci(s[k].translation) +
+                                          ", a pure rotation): the dyads collapse onto its axis");
+
+  out.relative_screws = {s[0], s[1]};
+  out.cylindroid = TwoScrewCylindroid::from_screws({s[0].axis_line(), s[0].parkin_pitch()},
+                                                   {s[1].axis_line(), s[1].parkin_pitch()},
+                                                   task.field[0]);
+  out.scale = std::max({length, task.d[0].translation.norm(), task.d[1].translation.norm()});
+  if (!(out.scale > 0.0)) out.scale = 1.0;
+
+  // Solve near the data: the origin at the middle of the common normal of S12 and S13, within
+  // d/2 of both axes (so that the dual parts carry no large lever arm) even when the feet run
+  // off along nearly parallel axes.
+  const Vec3 o = 0.5 * (out.cylindroid.foot_a + out.cylindroid.foot_b);
+  const RigidTransform to_local{Mat3::Identity(), -o}, to_world{Mat3::Identity(), o};
+  const std::array<RigidTransform, 2> local = {to_local * task.d[0] * to_world,
+                                               to_local * task.d[1] * to_world};
+  const ThreePoseMotion motion = three_pose_motion(DualQuaternion::from_transform(local[0]),
+                                                   DualQuaternion::from_transform(local[1]));
+  switch (motion.degeneracy) {
+    case Degeneracy::none: break;
+    case Degeneracy::parallel:
+      throw InputError(task.field[1], "S12 and S13 are parallel to rounding (" + sci(motion.degeneracy_measure) + ")");
+    case Degeneracy::split_conic:
+      throw InputError(task.field[0], "a relative displacement has zero slide to rounding (" +
+                                          sci(motion.degeneracy_measure) + "): the motion conic splits");
+    case Degeneracy::double_chord:
+      throw InputError(task.field[0], "no isolated real solution: the two dyads coincide (eigenvalue gap " +
+                                          sci(motion.degeneracy_measure) + ", a nearly planar task)");
+  }
+
+  const RigidTransform to_principal = out.cylindroid.principal_frame.inverse();
+  const std::array<PrincipalScrewPlace, 2> places = {
+      PrincipalScrewPlace::from_screw(in_frame(s[0], to_principal)),
+      PrincipalScrewPlace::from_screw(in_frame(s[1], to_principal))};
+  const std::array<RigidTransform, 3> d1i = {RigidTransform::identity(), task.d[0], task.d[1]};
+  for (int k = 0; k < 2; ++k) {
+    SynthesizedDyad& dy = out.dyads[k];
+    // The closed form, its angles, then Newton on the reaching equations: the last digits only.
+    const RRDyad& closed = motion.dyads[k];
+    const DyadReach r2 = reach(closed, local[0]), r3 = reach(closed, local[1]);
+    const PolishedDyad polished = polish_dyad(closed, {r2.theta, r3.theta}, {r2.phi, r3.phi}, local, length);
+    const RRDyad world = polished.dyad.transformed(to_world);
+    const RRDyad principal = world.transformed(to_principal);
+    dy.yu = ModifiedYu::from_dyad(principal, &dy.yu_fit);
+    const RRDyad canonical = dy.yu.dyad();
+    dy.principal = oriented_like(principal, canonical);
+    dy.world = oriented_like(world, canonical.transformed(out.cylindroid.principal_frame));
+    dy.design = design_residuals(dy.yu, places);
+  }
+  out.bennett = bennett_dimensions(out.dyads[0].world, out.dyads[1].world);
+  // The scale of residuals: the task's lengths, the linkage's, and the size of the input numbers.
+  out.scale = std::max({out.scale, out.bennett.r, out.bennett.p});
+  for (auto& dy : out.dyads)
+    for (int i = 0; i < 3; ++i) {
+      dy.reach[i] = reach(dy.world, d1i[i]);
+      out.max_residual = std::max(out.max_residual, dy.reach[i].residual);
+      out.relative_residual = std::max(
+          out.relative_residual, reach_error(dy.world, dy.reach[i].theta, dy.reach[i].phi, d1i[i], out.scale));
+    }
+  // A deterministic order: the dyad whose moving vertex is above its fixed vertex (c > 0) first.
+  if (out.dyads[0].yu.c < out.dyads[1].yu.c) std::swap(out.dyads[0], out.dyads[1]);
+  out.bennett = bennett_dimensions(out.dyads[0].world, out.dyads[1].world);
+  return out;
+}
+
+}  // namespace
+
+RRSynthesis synthesize_rr(const std::array<RigidTransform, 3>& p, const std::string& field) {
+  auto f = [&](int i) { return field + "[" + std::to_string(i) + "]"; };
+  const RigidTransform p1inv = p[0].inverse();
+  Task task{{p[1] * p1inv, p[2] * p1inv, p[2] * p[1].inverse()},
+            {f(1), f(2), f(2)},
+            {"positions 1 and 2", "positions 1 and 3", "positions 2 and 3"}};
+  return solve(task);
+}
+
+RRSynthesis synthesize_rr(const FiniteScrew& s12, const FiniteScrew& s13, const std::string& field) {
+  const RigidTransform d12 = s12.to_transform(), d13 = s13.to_transform();
+  Task task{{d12, d13, d13 * d12.inverse()},
+            {field + "[0]", field + "[1]", field},
+            {"positions 1 and 2", "positions 1 and 3", "positions 2 and 3"}};
+  return solve(task);
+}
+
+}  // namespace screwmesh::geom

@@ -11,6 +11,8 @@ std::span<const Command> commands() {
        true, run_run},
       {"cylindroid", "the cylindroid of two screws or of a displaced line with a point", Arity::one_input,
        false, run_cylindroid},
+      {"synth", "three-position synthesis of spatial RR dyads (the Bennett linkage)", Arity::one_input,
+       false, run_synth},
   };
   return table;
 }

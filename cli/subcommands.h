@@ -20,5 +20,9 @@ int run_cylindroid(const Invocation& inv);
 // The {"line_displacement": {g1, v1, g2, v2}} form: the finite screw cylindroid (Ramahi-Tokad);
 // optional "alphas": [deg…] or "samples": N generators.
 json compute_cylindroid_of_line_displacement(const json& in);
+// screwmesh synth: {"positions": [transform ×3]} or {"relative_screws": [displacement ×2]} → the
+// two RR dyads, their Bennett linkage and the proof (cmd_synth.cpp).
+json compute_synth(const json& in);
+int run_synth(const Invocation& inv);
 
 }  // namespace screwmesh::cli

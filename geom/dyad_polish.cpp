@@ -71,7 +71,9 @@ PolishedDyad polish_dyad(const RRDyad& start, const std::array<double, 2>& theta
                          double scale, int max_steps) {
   PolishedDyad best{start, theta, phi, 0.0, 0};
   best.residual = error_of(best, d, scale);
-  for (int step = 0; step < max_steps && best.residual > 0.0; ++step) {
+  // Machine precision already (a few units in the last place): nothing to polish.
+  constexpr double kDone = 1e-15;
+  for (int step = 0; step < max_steps && best.residual > kDone; ++step) {
     const RRDyad& dy = best.dyad;
     const Eigen::Matrix<double, 6, 4> mg = line_moves(dy.fixed_axis, scale);
     const Eigen::Matrix<double, 6, 4> mw = line_moves(dy.moving_axis, scale);

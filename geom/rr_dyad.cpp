@@ -65,7 +65,7 @@ DyadReach reach(const RRDyad& dyad, const RigidTransform& d) {
     const Mat3 k = 0.5 * (e.rotation - e.rotation.transpose());
     Eigen::Matrix<double, 6, 1> err;
     err << k(2, 1), k(0, 2), k(1, 0), e.translation / length;
-    if (err.cwiseAbs().maxCoeff() == 0.0) break;
+    if (err.cwiseAbs().maxCoeff() <= 2e-16) break;  // at rounding level already
     const Line moved_w = rg.apply(local.moving_axis);
     Eigen::Matrix<double, 6, 2> jac;
     jac.col(0) << local.fixed_axis.direction, local.fixed_axis.moment / length;

@@ -67,9 +67,16 @@ FiniteScrew in_frame(const FiniteScrew& s, const RigidTransform& to) {
   return {l.direction, l.point(), s.angle, s.translation, s.kind};
 }
 
-RRDyad oriented_like(RRDyad d, const RRDyad& ref) {
-  if (d.fixed_axis.direction.dot(ref.fixed_axis.direction) < 0.0) d.fixed_axis = d.fixed_axis.reversed();
-  if (d.moving_axis.direction.dot(ref.moving_axis.direction) < 0.0) d.moving_axis = d.moving_axis.reversed();
+// The axes of d directed like those of ref; a reversed axis turns its angles' signs (polished).
+RRDyad oriented_like(RRDyad d, const RRDyad& ref, PolishedDyad* angles = nullptr) {
+  if (d.fixed_axis.direction.dot(ref.fixed_axis.direction) < 0.0) {
+    d.fixed_axis = d.fixed_axis.reversed();
+    if (angles) angles->theta = {-angles->theta[0], -angles->theta[1]};
+  }
+  if (d.moving_axis.direction.dot(ref.moving_axis.direction) < 0.0) {
+    d.moving_axis = d.moving_axis.reversed();
+    if (angles) angles->phi = {-angles->phi[0], -angles->phi[1]};
+  }
   return d;
 }
 
@@ -125,33 +132,45 @@ RRSynthesis solve(const Task& task) {
       PrincipalScrewPlace::from_screw(in_frame(s[0], to_principal)),
       PrincipalScrewPlace::from_screw(in_frame(s[1], to_principal))};
   const std::array<RigidTransform, 3> d1i = {RigidTransform::identity(), task.d[0], task.d[1]};
+  std::array<PolishedDyad, 2> polished;
   for (int k = 0; k < 2; ++k) {
     SynthesizedDyad& dy = out.dyads[k];
-    // The closed form, its angles, then Newton on the reaching equations: the last digits only.
+    // The closed form, its angles, then Newton on the reaching equations for the last digits
+    // when the closed form has not got them (polish_dyad keeps a start it cannot improve).
     const RRDyad& closed = motion.dyads[k];
     const DyadReach r2 = reach(closed, local[0]), r3 = reach(closed, local[1]);
-    const PolishedDyad polished = polish_dyad(closed, {r2.theta, r3.theta}, {r2.phi, r3.phi}, local, length);
-    const RRDyad world = polished.dyad.transformed(to_world);
+    polished[k] = polish_dyad(closed, {r2.theta, r3.theta}, {r2.phi, r3.phi}, local, length);
+    const RRDyad world = polished[k].dyad.transformed(to_world);
     const RRDyad principal = world.transformed(to_principal);
     dy.yu = ModifiedYu::from_dyad(principal, &dy.yu_fit);
     const RRDyad canonical = dy.yu.dyad();
     dy.principal = oriented_like(principal, canonical);
-    dy.world = oriented_like(world, canonical.transformed(out.cylindroid.principal_frame));
+    dy.world = oriented_like(world, canonical.transformed(out.cylindroid.principal_frame), &polished[k]);
     dy.design = design_residuals(dy.yu, places);
+  }
+  // A deterministic order: the dyad whose moving vertex is above its fixed vertex (c > 0) first.
+  if (out.dyads[0].yu.c < out.dyads[1].yu.c) {
+    std::swap(out.dyads[0], out.dyads[1]);
+    std::swap(polished[0], polished[1]);
   }
   out.bennett = bennett_dimensions(out.dyads[0].world, out.dyads[1].world);
   // The scale of residuals: the task's lengths, the linkage's, and the size of the input numbers.
   out.scale = std::max({out.scale, out.bennett.r, out.bennett.p});
-  for (auto& dy : out.dyads)
-    for (int i = 0; i < 3; ++i) {
-      dy.reach[i] = reach(dy.world, d1i[i]);
-      out.max_residual = std::max(out.max_residual, dy.reach[i].residual);
-      out.relative_residual = std::max(
-          out.relative_residual, reach_error(dy.world, dy.reach[i].theta, dy.reach[i].phi, d1i[i], out.scale));
+  // The proof, in the world frame and from the input displacements: the residual of reaching each
+  // position with the dyad at its angles. Position 1 is the dyad's reference: θ = φ = 0 exactly.
+  for (int k = 0; k < 2; ++k) {
+    SynthesizedDyad& dy = out.dyads[k];
+    dy.reach[0] = DyadReach{};
+    for (int i = 1; i < 3; ++i) {
+      DyadReach& x = dy.reach[i];
+      x.theta = std::remainder(polished[k].theta[i - 1], 2.0 * M_PI);
+      x.phi = std::remainder(polished[k].phi[i - 1], 2.0 * M_PI);
+      const Mat4 diff = dy.world.displacement(x.theta, x.phi).matrix() - d1i[i].matrix();
+      x.residual = diff.topRows<3>().cwiseAbs().maxCoeff();
+      out.max_residual = std::max(out.max_residual, x.residual);
+      out.relative_residual = std::max(out.relative_residual, reach_error(dy.world, x.theta, x.phi, d1i[i], out.scale));
     }
-  // A deterministic order: the dyad whose moving vertex is above its fixed vertex (c > 0) first.
-  if (out.dyads[0].yu.c < out.dyads[1].yu.c) std::swap(out.dyads[0], out.dyads[1]);
-  out.bennett = bennett_dimensions(out.dyads[0].world, out.dyads[1].world);
+  }
   return out;
 }
 

@@ -25,5 +25,9 @@ json compute_cylindroid_of_line_displacement(const json& in);
 geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::string& path, double scale = 1.0);
 // The {"screws": [screw, screw]} form: the 2-system of two screws; optional "samples": N generators.
 json compute_cylindroid_of_screws(const json& in);
+// screwmesh synth: {"positions": [transform ×3]} or {"relative_screws": [displacement ×2]} → the
+// two RR dyads, their Bennett linkage and the proof (cmd_synth.cpp).
+json compute_synth(const json& in);
+int run_synth(const Invocation& inv);
 
 }  // namespace screwmesh::cli

@@ -54,7 +54,9 @@ json bennett_json(const geom::BennettDimensions& b) {
             {"bennett_ratio", b.ratio_residual}}}};
 }
 
-geom::RRSynthesis synthesize(const json& in) {
+}  // namespace
+
+geom::RRSynthesis synthesize_task(const json& in) {
   check_keys(in, "", {"positions", "relative_screws", "description"});
   if (in.contains("description") && !in["description"].is_string())
     throw geom::InputError("description", "expected a string");
@@ -78,10 +80,9 @@ geom::RRSynthesis synthesize(const json& in) {
   throw geom::InputError("input", "missing: give \"positions\" or \"relative_screws\"");
 }
 
-}  // namespace
+json compute_synth(const json& in) { return synthesis_json(synthesize_task(in)); }
 
-json compute_synth(const json& in) {
-  const geom::RRSynthesis r = synthesize(in);
+json synthesis_json(const geom::RRSynthesis& r) {
   json out;
   out["dyads"] = json::array({dyad_json(r.dyads[0]), dyad_json(r.dyads[1])});
   out["bennett"] = bennett_json(r.bennett);

@@ -56,12 +56,23 @@ json collision_report(const mesh::BennettLinkParts& parts, const geom::BennettLi
   return {{"samples", sweep.theta.size()}, {"full_turn", sweep.full_turn}, {"collision_free_ranges_deg", ranges}};
 }
 
+// Runs read, naming its errors' fields under "task." as they stand in the spec.
+template <class F>
+auto under_task(const RunSpec& spec, F read) {
+  try {
+    return read();
+  } catch (const geom::InputError& e) {
+    const std::string why = std::string(e.what()).substr(e.field_path.empty() ? 0 : e.field_path.size() + 2);
+    throw geom::InputError("task." + (e.field_path.empty() ? spec.task_kind : e.field_path), why);
+  }
+}
+
 }  // namespace
 
 Model build_synthesis_model(const RunSpec& spec) {
   Model m;
   const json task{{spec.task_kind, spec.task}};
-  const geom::RRSynthesis syn = synthesize_task(task, "task.");
+  const geom::RRSynthesis syn = under_task(spec, [&] { return synthesize_task(task); });
   m.report["synthesis"] = synthesis_json(syn);
   const auto& d1 = syn.dyads[0].world, &d2 = syn.dyads[1].world;
   const geom::BennettLinkage unit = geom::BennettLinkage::from_dyads(

@@ -4,6 +4,7 @@
 #include "json_io.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/geom/input_error.h"
+#include "screwmesh/geom/rr_synthesis.h"
 
 namespace screwmesh::cli {
 
@@ -28,6 +29,9 @@ json compute_cylindroid_of_screws(const json& in);
 // screwmesh synth: {"positions": [transform ×3]} or {"relative_screws": [displacement ×2]} → the
 // two RR dyads, their Bennett linkage and the proof (cmd_synth.cpp).
 json compute_synth(const json& in);
+// The synthesis of a {"positions"} or {"relative_screws"} input, and its JSON (compute_synth).
+geom::RRSynthesis synthesize_task(const json& in);
+json synthesis_json(const geom::RRSynthesis& r);
 int run_synth(const Invocation& inv);
 
 }  // namespace screwmesh::cli

@@ -16,7 +16,7 @@ const std::vector<std::string>& task_kinds() {
 
 std::vector<std::string> default_solids(const std::string& task_kind) {
   if (task_kind == "line_displacement" || task_kind == "screws") return {"cylindroid", "cylindroid-strings"};
-  return {"cylindroid", "tetrahedron", "tetrahedron-frame", "links", "assembly"};
+  return {"cylindroid", "tetrahedron", "links", "assembly"};
 }
 
 namespace {

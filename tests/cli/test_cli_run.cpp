@@ -36,7 +36,7 @@ class CliRun : public ::testing::Test {
   fs::path dir;
 };
 
-const char* kScrewsTask = R"({"task": {"relative_screws": [
+const char* kScrewsTask = R"({"formats": ["stl"], "solids": ["tetrahedron", "links"], "task": {"relative_screws": [
   {"direction": [0, 0, 1], "point": [0, 0, 0], "angle_deg": 40, "translation": 0.8},
   {"direction": [0.5, 0, 0.8660254037844386], "point": [0, 1, 0], "angle_deg": 70, "translation": 0.6}]}})";
 
@@ -49,7 +49,10 @@ TEST_F(CliRun, WritesManifestAndReport) {
   EXPECT_TRUE(manifest["figures"].is_array());
   for (const auto& o : manifest["outputs"]) EXPECT_TRUE(fs::exists(dir / "out" / o["path"].get<std::string>()));
   const json report = json::parse(slurp(dir / "out" / "report.json"));
-  EXPECT_NEAR(report["relative_screws"]["S12"]["angle_deg"].get<double>(), 40.0, 1e-12);
+  // Tsai-Roth: the Bennett linkage of ERRATA "Verified numbers"
+  EXPECT_NEAR(report["synthesis"]["bennett"]["r"].get<double>(), 0.7649541536, 1e-9);
+  EXPECT_NEAR(report["synthesis"]["bennett"]["p"].get<double>(), 2.2236487496, 1e-9);
+  for (const auto& o : manifest["outputs"]) EXPECT_TRUE(o["valid"].get<bool>());
   // nothing but the outputs beside the out folder: the staging folder is gone
   EXPECT_EQ(files_under(dir).size(), files_under(dir / "out").size() + 2 /* a.json, out */);
 }
@@ -95,8 +98,8 @@ TEST_F(CliRun, BatchRunsEverySpecAndReportsFailures) {
   EXPECT_NE(r.err.find("malformed JSON"), std::string::npos);
 }
 
-TEST_F(CliRun, NoSpecRunsTheDefaultSample) {
-  const auto r = run_cli("run --out " + (dir / "out").string());
+TEST_F(CliRun, DefaultSampleSpecIsValid) {
+  const auto r = run_cli("run " + std::string(SCREWMESH_SOURCE_DIR) + "/samples/default.json --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json report = json::parse(slurp(dir / "out" / "report.json"));
   EXPECT_NE(report["description"].get<std::string>().find("Tsai"), std::string::npos);

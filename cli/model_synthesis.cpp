@@ -47,12 +47,18 @@ mesh::RuledSurface cylindroid_of(const geom::TwoScrewCylindroid& c, double scale
   return mesh::cylindroid_surface(frame, scale * c.amplitude, -0.5 * M_PI, 0.5 * M_PI, -reach, reach);
 }
 
-// The collision-free input angles of the assembly, in degrees, for the report.
-json collision_report(const mesh::BennettLinkParts& parts, const geom::BennettLinkage& linkage) {
+// The collision-free input angles of the assembly (relative to the build pose), in degrees, for
+// the report; `middle` gets the middle of the widest free range.
+json collision_report(const mesh::BennettLinkParts& parts, const geom::BennettLinkage& linkage, double& middle) {
+  const double ref = linkage.reference_angle;
   const auto sweep = mesh::collision_free_theta(
-      parts, [&](double theta) { return linkage.at(theta).axes; }, 36, 0.0, 2.0 * M_PI);
+      parts, [&](double theta) { return linkage.at(ref + theta).axes; }, 36, 0.0, 2.0 * M_PI);
   json ranges = json::array();
-  for (const auto& r : sweep.free_ranges) ranges.push_back({r[0] / kDeg, r[1] / kDeg});
+  double widest = -1.0;
+  for (const auto& r : sweep.free_ranges) {
+    ranges.push_back({r[0] / kDeg, r[1] / kDeg});
+    if (r[1] - r[0] > widest) { widest = r[1] - r[0]; middle = 0.5 * (r[0] + r[1]) / kDeg; }
+  }
   return {{"samples", sweep.theta.size()}, {"full_turn", sweep.full_turn}, {"collision_free_ranges_deg", ranges}};
 }
 
@@ -83,7 +89,6 @@ Model build_synthesis_model(const RunSpec& spec) {
       scaled(d1.fixed_axis, k), scaled(d1.moving_axis, k), scaled(d2.fixed_axis, k),
       scaled(d2.moving_axis, k), 1e-7, "synthesis");
   const geom::BennettPose pose = linkage.at(linkage.reference_angle);
-  const geom::BennettPose assembled = linkage.at(linkage.reference_angle + spec.assembly_angle_deg * kDeg);
   const double reach = 1.5 * k * std::max(unit.a, unit.b);
   const mesh::RuledSurface surface = cylindroid_of(syn.cylindroid, k, reach);
 
@@ -94,6 +99,14 @@ Model build_synthesis_model(const RunSpec& spec) {
   const bool want_links = std::count(spec.solids.begin(), spec.solids.end(), "links") ||
                           std::count(spec.solids.begin(), spec.solids.end(), "assembly");
   const mesh::BennettLinkParts links = want_links ? mesh::bennett_link_parts(pose.axes, lo) : mesh::BennettLinkParts{};
+  double angle_deg = std::isnan(spec.assembly_angle_deg) ? 0.0 : spec.assembly_angle_deg;
+  json sweep;
+  if (want_links) {
+    double middle = angle_deg;
+    sweep = collision_report(links, linkage, middle);
+    if (std::isnan(spec.assembly_angle_deg)) angle_deg = middle;
+  }
+  const geom::BennettPose assembled = linkage.at(linkage.reference_angle + angle_deg * kDeg);
   const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<geom::TriangleMesh, 4>{};
   const double rod = std::max(0.012 * k * std::max(unit.a, unit.b), 0.6);
   for (const std::string& solid : spec.solids) {
@@ -112,8 +125,8 @@ Model build_synthesis_model(const RunSpec& spec) {
       for (auto& p : link_parts(links.links)) m.parts.push_back(std::move(p));
     } else if (solid == "assembly") {
       m.assembly = link_parts(posed);
-      m.report["assembly"] = collision_report(links, linkage);
-      m.report["assembly"]["input_angle_deg"] = spec.assembly_angle_deg;
+      m.report["assembly"] = sweep;
+      m.report["assembly"]["input_angle_deg"] = angle_deg;  // from the build pose (position 1)
     } else {
       throw geom::InputError("solids", "\"" + solid + "\" needs a cylindroid task");
     }

@@ -1,6 +1,7 @@
 #pragma once
 // RunSpec: the job spec of `screwmesh run` (docs/spec.md): which geometry, which solids, which
 // export formats and which figures. Every choice has a default; unknown keys are errors.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct RunSpec {
   double thickness_mm = 1.2;        // wall of the printable cylindroid solid
   double clearance_mm = 0.3;        // radial joint clearance of the link parts
   double chordal_error_mm = 0.05;   // tessellation tolerance
-  double assembly_angle_deg = 30.0; // input angle θ of the assembly pose
+  double assembly_angle_deg = NAN;  // input angle θ of the assembly pose; NaN: the middle of the
+                                    // widest collision-free range
 };
 
 // The task kinds, and the solids each can make.

@@ -2,7 +2,9 @@
 // Entry points of the subcommands; commands.cpp lists them in one table.
 #include "command.h"
 #include "json_io.h"
+#include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/geom/input_error.h"
+#include "screwmesh/geom/rr_synthesis.h"
 
 namespace screwmesh::cli {
 
@@ -20,9 +22,16 @@ int run_cylindroid(const Invocation& inv);
 // The {"line_displacement": {g1, v1, g2, v2}} form: the finite screw cylindroid (Ramahi-Tokad);
 // optional "alphas": [deg…] or "samples": N generators.
 json compute_cylindroid_of_line_displacement(const json& in);
+// The {"g1", "v1", "g2", "v2"} object at path as a finite screw cylindroid, lengths times scale.
+geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::string& path, double scale = 1.0);
+// The {"screws": [screw, screw]} form: the 2-system of two screws; optional "samples": N generators.
+json compute_cylindroid_of_screws(const json& in);
 // screwmesh synth: {"positions": [transform ×3]} or {"relative_screws": [displacement ×2]} → the
 // two RR dyads, their Bennett linkage and the proof (cmd_synth.cpp).
 json compute_synth(const json& in);
+// The synthesis of a {"positions"} or {"relative_screws"} input, and its JSON (compute_synth).
+geom::RRSynthesis synthesize_task(const json& in);
+json synthesis_json(const geom::RRSynthesis& r);
 int run_synth(const Invocation& inv);
 
 }  // namespace screwmesh::cli

@@ -19,7 +19,7 @@ void BM_CheckMeshTorus(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(torus.triangle_count()));
   state.counters["triangles"] = static_cast<double>(torus.triangle_count());
 }
-BENCHMARK(BM_CheckMeshTorus)->Arg(64)->Arg(632)->Unit(benchmark::kMillisecond);  // 4k, 200k triangles
+BENCHMARK(BM_CheckMeshTorus)->Arg(64)->Arg(448)->Unit(benchmark::kMillisecond);  // 4k, 200k triangles
 
 }  // namespace
 

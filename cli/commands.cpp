@@ -6,6 +6,8 @@ namespace screwmesh::cli {
 
 std::span<const Command> commands() {
   static const Command table[] = {
+      {"check", "validity of mesh files (closed, manifold, outward, self-intersection, volume)",
+       Arity::many_inputs, false, run_check},
       {"screw", "finite screw (Chasles) of a rigid displacement", Arity::one_input, false, run_screw},
       {"run", "the main job: geometry, meshes, exports and figures from job specs", Arity::optional_inputs,
        true, run_run},

@@ -21,4 +21,9 @@ int run_cylindroid(const Invocation& inv);
 // optional "alphas": [deg…] or "samples": N generators.
 json compute_cylindroid_of_line_displacement(const json& in);
 
+// screwmesh check FILE...: {"files": [{path, triangles, closed, manifold, outward,
+// self_intersecting, volume, valid, …}]}; exit 0 when all are valid, 3 otherwise, 2 when a file
+// cannot be read (nothing is printed then).
+int run_check(const Invocation& inv);
+
 }  // namespace screwmesh::cli

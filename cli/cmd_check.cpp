@@ -1,0 +1,41 @@
+// screwmesh check FILE...: the validity of mesh files (CONTRACT.md). Every file is read before any
+// output, so that an unreadable file gives exit 2 and one error line, not a partial report.
+#include <iostream>
+#include <vector>
+
+#include "screwmesh/export/import_mesh.h"
+#include "screwmesh/mesh/mesh_validity.h"
+#include "subcommands.h"
+
+namespace screwmesh::cli {
+
+json mesh_validity_json(const std::string& path, const mesh::MeshValidity& v) {
+  return {{"path", path},
+          {"triangles", v.triangles},
+          {"closed", v.closed},
+          {"manifold", v.manifold},
+          {"outward", v.outward},
+          {"self_intersecting", v.self_intersecting},
+          {"volume", v.volume},
+          {"valid", v.valid},
+          {"degenerate_faces", v.degenerate_faces},
+          {"components", v.components},
+          {"genus", v.genus}};
+}
+
+int run_check(const Invocation& inv) {
+  std::vector<geom::TriangleMesh> meshes;
+  meshes.reserve(inv.inputs.size());
+  for (const auto& path : inv.inputs) meshes.push_back(io::import_mesh(path));  // InputError(path) → exit 2
+  json files = json::array();
+  bool all_valid = true;
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    const mesh::MeshValidity v = mesh::check_mesh(meshes[i]);
+    all_valid = all_valid && v.valid;
+    files.push_back(mesh_validity_json(inv.inputs[i], v));
+  }
+  std::cout << json{{"files", files}}.dump(2) << '\n';
+  return all_valid ? 0 : 3;
+}
+
+}  // namespace screwmesh::cli

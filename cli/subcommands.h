@@ -34,4 +34,9 @@ geom::RRSynthesis synthesize_task(const json& in);
 json synthesis_json(const geom::RRSynthesis& r);
 int run_synth(const Invocation& inv);
 
+// screwmesh check FILE...: {"files": [{path, triangles, closed, manifold, outward,
+// self_intersecting, volume, valid, …}]}; exit 0 when all are valid, 3 otherwise, 2 when a file
+// cannot be read (nothing is printed then).
+int run_check(const Invocation& inv);
+
 }  // namespace screwmesh::cli

@@ -1,5 +1,6 @@
 #include "assimp_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -138,8 +139,14 @@ std::unique_ptr<aiScene> make_assimp_scene(std::span<const geom::Part> parts, co
     node->mMeshes = new unsigned[1]{i};
     scene->mRootNode->mChildren[i] = node;
   }
-  // Shared vertices: tell the writers so that their own steps re-weld correctly.
-  if (normals == NormalStyle::crease) scene->mFlags |= AI_SCENE_FLAGS_NON_VERBOSE_FORMAT;
+  // Shared vertices: tell the writers so that their own steps re-weld correctly. Only when some
+  // corner is shared: assimp's exporter trusts a scene without sharing to be verbose already and
+  // skips MakeVerboseFormat, and then the OBJ writer's normal step throws on the flag (a
+  // tetrahedron, one triangle a face, failed so).
+  const bool shared = std::any_of(scene->mMeshes, scene->mMeshes + n, [](const aiMesh* m) {
+    return m->mNumVertices < 3 * m->mNumFaces;
+  });
+  if (normals == NormalStyle::crease && shared) scene->mFlags |= AI_SCENE_FLAGS_NON_VERBOSE_FORMAT;
   return scene;
 }
 

@@ -73,7 +73,8 @@ void write_with_assimp(std::span<const geom::Part> parts, const std::filesystem:
   Assimp::Exporter exporter;
   exporter.SetIOHandler(new StagingIOSystem(out));  // the exporter owns and deletes it
   if (exporter.Export(scene.get(), assimp_format_id(f), path.string()) != AI_SUCCESS)
-    throw ExportError(path.string() + ": " + exporter.GetErrorString());
+    throw ExportError(path.string() + ": " +
+                      (*exporter.GetErrorString() ? exporter.GetErrorString() : "assimp failed without a message"));
 }
 
 }  // namespace

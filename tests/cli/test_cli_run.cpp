@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "cli_runner.h"
 
@@ -69,7 +70,8 @@ TEST_F(CliRun, UnknownKeyIsRefusedWithSuggestionAndNoOutput) {
 TEST_F(CliRun, BadValuesNameTheirPath) {
   struct Case { std::string spec, expect; };
   const std::vector<Case> cases = {
-      {R"({"task": {"relative_screws": [{"direction": [0,0,2], "point": [0,0,0], "angle_deg": 1, "translation": 0}, {}]}})",
+      {R"({"task": {"relative_screws": [{"direction": [0,0,2], "point": [0,0,0], "angle_deg": 1, "translation": 0},
+                                          {"direction": [0,1,0], "point": [1,0,0], "angle_deg": 30, "translation": 0}]}})",
        "task.relative_screws[0].direction: direction is not unit"},
       {R"({"task": {"gears": 1}})", "task: \"gears\" is not one of"},
       {R"({"task": {"relative_screws": []}, "formats": ["fbx"]})", "formats[0]: \"fbx\" is not one of"},
@@ -103,6 +105,24 @@ TEST_F(CliRun, DefaultSampleSpecIsValid) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json report = json::parse(slurp(dir / "out" / "report.json"));
   EXPECT_NE(report["description"].get<std::string>().find("Tsai"), std::string::npos);
+  // Perez Gracia 5.3.1 on ERRATA's reading: the Bennett linkage of the Tsai-Roth task.
+  EXPECT_NEAR(report["synthesis"]["bennett"]["r"].get<double>(), 0.7649541536, 5e-11);
+  EXPECT_NEAR(report["synthesis"]["bennett"]["p"].get<double>(), 2.2236487496, 5e-11);
+  // Every kind of solid in every default format, each valid, and the three figures.
+  const json manifest = json::parse(slurp(dir / "out" / "manifest.json"));
+  std::set<std::string> kinds, formats;
+  for (const auto& o : manifest["outputs"]) {
+    EXPECT_TRUE(o["valid"].get<bool>()) << o.dump();
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / o["path"].get<std::string>())) << o.dump();
+    const std::string part = o["part"];
+    kinds.insert(part.substr(0, part.find('-')));
+    formats.insert(o["format"].get<std::string>());
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"assembly", "cylindroid", "link", "tetrahedron"}));
+  EXPECT_EQ(formats, (std::set<std::string>{"stl", "3mf", "glb", "obj"}));
+  EXPECT_EQ(manifest["figures"].size(), 3u);
+  for (const auto& f : manifest["figures"])
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / f["path"].get<std::string>())) << f.dump();
 }
 
 }  // namespace

@@ -74,6 +74,21 @@ TEST_P(RoundTrip, EachPartAloneReadsBackAsItself) {
   }
 }
 
+// One triangle a face and every edge a crease: no corner is shared, which assimp's exporter
+// handles apart from the shared case (the OBJ writer once failed on it without a message).
+TEST_P(RoundTrip, SolidWithoutSharedCornersWrites) {
+  TriangleMesh tet;
+  tet.vertices = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(0, 10, 0), Vec3(0, 0, 10)};
+  tet.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  const geom::Part part{"tetrahedron", tet, Vec3(0.5, 0.7, 0.4)};
+  const auto path = file("tetrahedron");
+  io::write_mesh(std::span(&part, 1), path, GetParam());
+  const auto back = io::import_mesh(path);
+  EXPECT_EQ(back.triangle_count(), 4u);
+  EXPECT_TRUE(closed_and_oriented(back));
+  EXPECT_NEAR(signed_volume(back), 1000.0 / 6.0, 1e-3);
+}
+
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::ValuesIn(io::all_formats()),
                          [](const auto& info) {
                            std::string n(io::format_name(info.param));

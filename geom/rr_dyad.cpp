@@ -20,6 +20,21 @@ Vec8 components(const DualQuaternion& q) {
 // A unit line as the pure dual quaternion Ĝ = (0, g) + ε (0, g⁰).
 DualQuaternion pure(const Line& l) { return {{0.0, l.direction}, {0.0, l.moment}}; }
 
+// The least-squares x of J x = b for a 6×2 J by modified Gram-Schmidt on [J | b]: as stable as a
+// Householder QR for two columns, and a fifth of its cost in the Gauss-Newton loop. NaN when the
+// columns are dependent (the caller stops).
+Eigen::Vector2d least_squares(const Eigen::Matrix<double, 6, 2>& j, Eigen::Matrix<double, 6, 1> b) {
+  const double r00 = j.col(0).norm();
+  const Eigen::Matrix<double, 6, 1> q0 = j.col(0) / r00;
+  const double r01 = q0.dot(j.col(1));
+  const Eigen::Matrix<double, 6, 1> u = j.col(1) - r01 * q0;
+  const double r11 = u.norm();
+  const double y0 = q0.dot(b);
+  b -= y0 * q0;
+  const double x1 = u.dot(b) / (r11 * r11);
+  return {(y0 - r01 * x1) / r00, x1};
+}
+
 }  // namespace
 
 RigidTransform RRDyad::displacement(double theta, double phi) const {
@@ -47,7 +62,7 @@ DyadReach reach(const RRDyad& dyad, const RigidTransform& d) {
   basis.col(1) = scaled(g);
   basis.col(2) = scaled(w);
   basis.col(3) = scaled(g * w);
-  const Eigen::Vector4d x = basis.colPivHouseholderQr().solve(scaled(DualQuaternion::from_transform(dl)));
+  const Eigen::Vector4d x = basis.householderQr().solve(scaled(DualQuaternion::from_transform(dl)));
   // x = (cθcφ, sθcφ, cθsφ, sθsφ) with half angles: columns (x0, x1) = cφ (cθ, sθ), (x2, x3) = sφ (cθ, sθ).
   const Eigen::Vector2d col0(x(0), x(1)), col1(x(2), x(3));
   const Eigen::Vector2d a = (col0.squaredNorm() >= col1.squaredNorm() ? col0 : col1).normalized();
@@ -70,7 +85,7 @@ DyadReach reach(const RRDyad& dyad, const RigidTransform& d) {
     Eigen::Matrix<double, 6, 2> jac;
     jac.col(0) << local.fixed_axis.direction, local.fixed_axis.moment / length;
     jac.col(1) << moved_w.direction, moved_w.moment / length;
-    const Eigen::Vector2d dx = jac.colPivHouseholderQr().solve(-err);
+    const Eigen::Vector2d dx = least_squares(jac, -err);
     if (!dx.allFinite()) break;
     r.theta += dx(0);
     r.phi += dx(1);

@@ -2,8 +2,10 @@
 // CGAL header to compile (~44 s, STACK.md), so every boolean lives in this one translation unit.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -29,7 +31,20 @@ SurfaceMesh to_surface_mesh(const geom::TriangleMesh& m, const char* what) {
   return sm;
 }
 
+// Where a seam of the corefinement passes within rounding of an input vertex it leaves edges of
+// a few nanometres, needles and caps that vanish when a file stores floats. Collapse edges below
+// 1e-6 of the part's size (a hundred times float precision, far below any printer) and flip caps
+// (an angle above 179.5°); the caller checks validity after, as for any mesh.
+void remove_slivers(SurfaceMesh& sm) {
+  if (sm.is_empty()) return;
+  const auto box = CGAL::Polygon_mesh_processing::bbox(sm);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  PMP::experimental::remove_almost_degenerate_faces(sm, std::cos(179.5 * CGAL_PI / 180.0), 1e3, 1e-6 * diagonal);
+}
+
 geom::TriangleMesh to_triangle_mesh(SurfaceMesh& sm) {
+  remove_slivers(sm);
   sm.collect_garbage();  // corefinement leaves removed elements behind; indices become contiguous
   geom::TriangleMesh m;
   m.vertices.reserve(sm.number_of_vertices());

@@ -26,6 +26,23 @@ void require_finite(const std::array<geom::Vec3, 4>& p) {
       throw geom::InputError("tetrahedron", "vertex " + std::to_string(i) + " is not finite");
 }
 
+// The Bennett tetrahedron is symmetric under a half turn, so its rods and nodes would line up
+// with one another's facets and meridian planes: degenerate contacts that a corefinement resolves
+// exactly but that rounding its result to doubles turns into self-intersections (seen at 50 mm
+// and 100 mm). Phases by an irrational step and poles away from the rods put every seam in
+// general position.
+constexpr double kGenericPhase = 0.6180339887498949;  // rad
+
+// A node's poles on the axis opposite the mean direction of its three rods, off any symmetry
+// plane by a generic tilt, so that no rod meets a pole's fan of needle triangles.
+geom::Vec3 node_pole(const std::array<geom::Vec3, 4>& p, int i) {
+  geom::Vec3 mean = geom::Vec3::Zero();
+  for (int j = 0; j < 4; ++j)
+    if (j != i) mean += (p[j] - p[i]).normalized();
+  const geom::Vec3 away = mean.norm() > 1e-9 ? geom::Vec3(-mean.normalized()) : geom::Vec3::UnitZ();
+  return (away + 0.1732050807568877 * geom::any_perpendicular(away)).normalized();
+}
+
 }  // namespace
 
 geom::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& p) {
@@ -43,20 +60,43 @@ geom::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& p) {
   return m;
 }
 
+// Points within r of both rod axes lie within r / sin(φ/2) of the vertex; outside the node the rods would meet at a grazing angle (needle triangles, tunnels,
+// rounding-born self-intersections), inside they are hidden and the union's only seams are the
+// transversal rod-sphere circles. 1.15 leaves room for the tessellation's facets.
+double tetrahedron_node_radius(const std::array<geom::Vec3, 4>& p, int i, double r, double ratio) {
+  double widest_overlap = 0.0;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) {
+      if (a == i || b == i) continue;
+      const geom::Vec3 u = (p[a] - p[i]).normalized(), v = (p[b] - p[i]).normalized();
+      const double half_sin = 0.5 * (u - v).norm();  // sin(φ/2)
+      widest_overlap = std::max(widest_overlap, r / std::max(half_sin, 1e-300));
+    }
+  return std::max(ratio * r, 1.15 * widest_overlap);
+}
+
 geom::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& p, double rod_radius,
                                      double chordal_error, double node_radius_ratio) {
   require_finite(p);
   if (!(rod_radius > 0) || !(chordal_error > 0) || !(node_radius_ratio >= 1))
     throw geom::InputError("tetrahedron", "needs rod radius > 0, chordal error > 0, node ratio >= 1");
-  const double node = node_radius_ratio * rod_radius;
+  std::array<double, 4> node;
+  for (int i = 0; i < 4; ++i) node[i] = tetrahedron_node_radius(p, i, rod_radius, node_radius_ratio);
   std::vector<geom::TriangleMesh> parts;
-  for (const auto& e : kEdges) {
-    if (!((p[e[1]] - p[e[0]]).norm() > 2 * node))
-      throw geom::InputError("tetrahedron", "edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) +
-                                                " is not longer than two node radii");
-    parts.push_back(rod_mesh(p[e[0]], p[e[1]], rod_radius, circle_segments(rod_radius, chordal_error)));
+  for (int k = 0; k < 6; ++k) {
+    const int a = kEdges[k][0], b = kEdges[k][1];
+    const geom::Vec3 u = (p[b] - p[a]).normalized();
+    if (!((p[b] - p[a]).norm() > node[a] + node[b]))
+      throw geom::InputError("tetrahedron", "edge " + std::to_string(a) + "-" + std::to_string(b) +
+                                                " is not longer than the radii of its two nodes");
+    // Each rod ends inside its nodes, half a node radius from the vertex (its end disc, within
+    // 0.9 node radii, stays inside), so that no two rod ends touch; phases differ from rod to rod.
+    parts.push_back(rod_mesh(p[a] + 0.5 * node[a] * u, p[b] - 0.5 * node[b] * u, rod_radius,
+                             circle_segments(rod_radius, chordal_error), kGenericPhase * (k + 1)));
   }
-  for (const auto& v : p) parts.push_back(sphere_mesh(v, node, sphere_segments(node, chordal_error)));
+  for (int i = 0; i < 4; ++i)
+    parts.push_back(sphere_mesh(p[i], node[i], sphere_segments(node[i], chordal_error), node_pole(p, i),
+                                kGenericPhase * (i + 7)));
   return mesh_union(parts);
 }
 

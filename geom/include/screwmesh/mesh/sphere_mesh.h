@@ -5,8 +5,11 @@
 namespace screwmesh::mesh {
 
 // The sphere about center (mm) of the given radius (mm, > 0), vertices on the sphere: `segments`
-// (even, ≥ 4) meridians and segments/2 latitude bands, the poles on the z axis (a lathe_mesh).
-// sphere_segments(radius, chordal_error) gives segments for a chordal error.
-geom::TriangleMesh sphere_mesh(const geom::Vec3& center, double radius, int segments);
+// (even, ≥ 4) meridians and segments/2 latitude bands, the poles on the unit `pole` axis and the
+// first meridian at `phase` (rad) from any_perpendicular(pole) (a lathe_mesh). Booleans want
+// their operands in general position: a caller fusing the sphere with other lathes turns its
+// poles and meridians away from theirs. sphere_segments(radius, chordal_error) gives segments.
+geom::TriangleMesh sphere_mesh(const geom::Vec3& center, double radius, int segments,
+                               const geom::Vec3& pole = geom::Vec3::UnitZ(), double phase = 0.0);
 
 }  // namespace screwmesh::mesh

@@ -12,11 +12,17 @@ namespace screwmesh::mesh {
 // |volume| ≤ 1e-9 · (longest edge)³.
 geom::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& vertices);
 
-// The six edges as rods of rod_radius (mm), fused at the vertices with spheres of
-// node_radius_ratio × rod_radius (≥ 1, so that rod ends lie inside them), tessellated within
-// chordal_error (mm); one valid closed solid of genus 3 (CGAL corefinement union).
-// Throws geom::InputError("tetrahedron", …) when an edge is not longer than two node radii.
+// The six edges as rods of rod_radius (mm), fused at the vertices with node spheres of
+// tetrahedron_node_radius (mm), tessellated within chordal_error (mm); one valid closed solid of
+// genus 3 (CGAL corefinement union). Throws geom::InputError("tetrahedron", …) when an edge is
+// not longer than the radii of its two nodes.
 geom::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& vertices, double rod_radius,
                                      double chordal_error, double node_radius_ratio = 1.35);
+
+// The radius (mm) of the node sphere at vertex i of the frame: node_radius_ratio (≥ 1) × rod
+// radius, and at least 1.15 r / sin(φ/2) for the smallest angle φ between two edges at the
+// vertex, so that two rods overlap only inside their node.
+double tetrahedron_node_radius(const std::array<geom::Vec3, 4>& vertices, int i, double rod_radius,
+                               double node_radius_ratio = 1.35);
 
 }  // namespace screwmesh::mesh

@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "job.h"
+#include "run_progress.h"
 #include "subcommands.h"
 
 #ifndef SCREWMESH_SOURCE_DIR
@@ -60,10 +61,11 @@ int run_run(const Invocation& inv) {
                                            : std::vector<fs::path>{fs::path(inv.out_dir)};
   std::vector<JobOutcome> outcomes(specs.size());
   {
+    RunProgress progress(specs.size(), true);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(std::max(1, inv.jobs)));
     tbb::parallel_for(std::size_t(0), specs.size(), [&](std::size_t i) {
-      outcomes[i] = run_job(specs[i], dirs[i]);
+      outcomes[i] = run_job(specs[i], dirs[i], [&progress, i](double f) { progress.report(i, f); });
     });
   }
   int code = 0;

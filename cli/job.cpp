@@ -78,7 +78,8 @@ raytrace::Figure scene_for(const FigureSpec& f, const Model& model) {
   throw geom::InputError("figures: preset", "\"" + f.preset + "\" is not one of " + known);
 }
 
-json figure_stage(const RunSpec& spec, const Model& model, const fs::path& root) {
+json figure_stage(const RunSpec& spec, const Model& model, const fs::path& root,
+                  const std::function<void()>& figure_done) {
   json rows = json::array();
   for (const FigureSpec& f : spec.figures) {
     raytrace::Figure fig = scene_for(f, model);
@@ -87,22 +88,31 @@ json figure_stage(const RunSpec& spec, const Model& model, const fs::path& root)
     fig.options.height = f.height;
     fig.options.samples_per_pixel = f.samples;
     fig.options.background = f.transparent ? raytrace::Background::transparent : raytrace::Background::white;
+    fig.options.progress = false;  // the run's own bar counts figures
     const fs::path path = root / "figures" / (f.name + ".png");
     fs::create_directories(path.parent_path());
     raytrace::write_figure(fig, path);
     rows.push_back({{"path", fs::relative(path, root).string()}, {"width", f.width}, {"height", f.height}});
+    figure_done();
   }
   return rows;
 }
 
 // spec → model → files, all staged; the manifest lists what was written (CONTRACT.md).
-JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir) {
+JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir, const JobProgress& progress) {
   JobOutcome o{spec_path, out_dir, 0, "", 0, 0};
   const RunSpec spec = parse_run_spec(read_json_input(spec_path));
+  const double steps = 2.0 + double(spec.figures.size());
+  double done = 0.0;
+  const auto step = [&] {
+    if (progress) progress(++done / steps);
+  };
   const Model model = build_model(spec);
+  step();
   StagingDir staging(out_dir);
-  const json manifest = {{"outputs", export_stage(spec, model, staging.root())},
-                         {"figures", figure_stage(spec, model, staging.root())}};
+  json outputs = export_stage(spec, model, staging.root());
+  step();
+  const json manifest = {{"outputs", std::move(outputs)}, {"figures", figure_stage(spec, model, staging.root(), step)}};
   staging.write_text("report.json", model.report.dump(2) + "\n");
   staging.write_text("manifest.json", manifest.dump(2) + "\n");
   staging.commit();
@@ -113,16 +123,19 @@ JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir) {
 
 }  // namespace
 
-JobOutcome run_job(const std::string& spec_path, const fs::path& out_dir) {
+JobOutcome run_job(const std::string& spec_path, const fs::path& out_dir, const JobProgress& progress) {
+  JobOutcome o;
   try {
-    return run_stages(spec_path, out_dir);
+    o = run_stages(spec_path, out_dir, progress);
   } catch (const geom::InputError& e) {
-    return {spec_path, out_dir, 2, e.what(), 0, 0};
+    o = {spec_path, out_dir, 2, e.what(), 0, 0};
   } catch (const InvalidMeshError& e) {
-    return {spec_path, out_dir, 3, e.what(), 0, 0};
+    o = {spec_path, out_dir, 3, e.what(), 0, 0};
   } catch (const std::exception& e) {
-    return {spec_path, out_dir, 1, e.what(), 0, 0};
+    o = {spec_path, out_dir, 1, e.what(), 0, 0};
   }
+  if (progress) progress(1.0);
+  return o;
 }
 
 }  // namespace screwmesh::cli

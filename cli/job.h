@@ -1,6 +1,7 @@
 #pragma once
 // One job of `screwmesh run`: a spec in, every output of it staged and committed into a folder.
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "run_spec.h"
@@ -16,8 +17,12 @@ struct JobOutcome {
   std::size_t outputs = 0, figures = 0;
 };
 
+// The fraction (0…1) of a job's steps done — geometry, export, then each figure.
+using JobProgress = std::function<void(double)>;
+
 // Runs spec_path into out_dir; never throws (failures are in the outcome). On failure out_dir
-// gains no file.
-JobOutcome run_job(const std::string& spec_path, const std::filesystem::path& out_dir);
+// gains no file. progress, when set, hears after each step (and 1 at the end, failed or not).
+JobOutcome run_job(const std::string& spec_path, const std::filesystem::path& out_dir,
+                   const JobProgress& progress = {});
 
 }  // namespace screwmesh::cli

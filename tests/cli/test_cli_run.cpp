@@ -103,6 +103,7 @@ TEST_F(CliRun, BatchRunsEverySpecAndReportsFailures) {
 TEST_F(CliRun, DefaultSampleSpecIsValid) {
   const auto r = run_cli("run " + std::string(SCREWMESH_SOURCE_DIR) + "/samples/default.json --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // stderr is not a terminal here: no progress bar
   const json report = json::parse(slurp(dir / "out" / "report.json"));
   EXPECT_NE(report["description"].get<std::string>().find("Tsai"), std::string::npos);
   // Perez Gracia 5.3.1 on ERRATA's reading: the Bennett linkage of the Tsai-Roth task.

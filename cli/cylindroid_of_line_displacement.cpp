@@ -66,7 +66,7 @@ geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::st
 }
 
 json compute_cylindroid_of_line_displacement(const json& in) {
-  check_keys(in, "", {"line_displacement", "alphas", "samples"});
+  check_keys(in, "", {"line_displacement", "alphas", "samples", "combine"});
   const geom::FiniteScrewCylindroid f =
       read_line_displacement(require(in, "", "line_displacement"), "line_displacement");
   const std::vector<double> alphas = requested_alphas(in);
@@ -100,6 +100,7 @@ json compute_cylindroid_of_line_displacement(const json& in) {
     for (double a : alphas) gens.push_back(generator_json(f, a));
     out["generators"] = std::move(gens);
   }
+  if (in.contains("combine")) out["combination"] = combine_generators_json(f, in["combine"], "combine");
   return out;
 }
 

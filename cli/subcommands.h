@@ -24,6 +24,9 @@ int run_cylindroid(const Invocation& inv);
 json compute_cylindroid_of_line_displacement(const json& in);
 // The {"g1", "v1", "g2", "v2"} object at path as a finite screw cylindroid, lengths times scale.
 geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::string& path, double scale = 1.0);
+// The "combine" option at path p: {"alphas": [deg, deg]} or {"slopes": [e1, e2]}, "mu": [μ1, μ2],
+// optional "r4" → the combined screw's slope, α, normalising factor, n, ζ⊥, λ, p, θ (eqs. 36-37).
+json combine_generators_json(const geom::FiniteScrewCylindroid& f, const json& c, const std::string& p);
 // The {"screws": [screw, screw]} form: the 2-system of two screws; optional "samples": N generators.
 json compute_cylindroid_of_screws(const json& in);
 // screwmesh synth: {"positions": [transform ×3]} or {"relative_screws": [displacement ×2]} → the

@@ -136,6 +136,34 @@ TEST(CliCylindroidLineDisplacement, SampleFileRuns) {
   EXPECT_EQ(j["generators"].size(), 5u);
 }
 
+// Ramahi-Tokad Example 2 (eqs. 36-37): e1 = 1, e2 = 4, μ1 = 5, μ2 = 6.5 on Example 1's cylindroid;
+// the digits are ERRATA's verified ones (the paper prints five or six of them).
+TEST(CliCylindroidLineDisplacement, Example2SampleCombinesTwoGenerators) {
+  const auto r = run_cli(std::string("cylindroid ") + SCREWMESH_SOURCE_DIR + "/samples/cylindroid_ramahi_tokad_example2.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json c = json::parse(r.out)["combination"];
+  EXPECT_NEAR(c["alphas_deg"][0].get<double>() * M_PI / 180, 1.427449, 5e-7);
+  EXPECT_NEAR(c["alphas_deg"][1].get<double>() * M_PI / 180, 2.579523, 5e-7);
+  EXPECT_NEAR(c["slope"].get<double>(), 1.925162, 5e-7);
+  EXPECT_NEAR(c["alpha_deg"].get<double>() * M_PI / 180, 2.061057, 5e-7);
+  EXPECT_NEAR(c["normalising_factor"].get<double>(), 0.460959, 5e-7);
+  EXPECT_LE((vec(c["direction"]) - 0.460959 * V(1, 0, 1.925162)).norm(), 1e-6);
+  EXPECT_LE((vec(c["point"]) - V(0, -2.816754, 0)).norm(), 5e-7);
+  EXPECT_NEAR(c["translation"].get<double>(), -6.487926, 5e-7);
+  EXPECT_NEAR(c["pitch"].get<double>(), -0.863332, 5e-7);
+  EXPECT_NEAR(c["angle_deg"].get<double>() * M_PI / 180, 2.621381, 5e-7);
+  EXPECT_NEAR(c["angle_from_pitch_deg"].get<double>(), c["angle_deg"].get<double>(), 1e-9);
+  // The same generators by their α, and independent of R4 (eq. 33 with pitch Parkin + R4).
+  json in = json::parse(slurp(std::string(SCREWMESH_SOURCE_DIR) + "/samples/cylindroid_ramahi_tokad_example2.json"));
+  in["combine"] = {{"alphas", c["alphas_deg"]}, {"mu", {5, 6.5}}, {"r4", 3.0}};
+  const auto r4 = run_cli("cylindroid -", in.dump());
+  ASSERT_EQ(r4.exit_code, 0) << r4.err;
+  const json d = json::parse(r4.out)["combination"];
+  EXPECT_NEAR(d["translation"].get<double>(), -6.487926, 5e-7);
+  EXPECT_NEAR(d["angle_deg"].get<double>(), c["angle_deg"].get<double>(), 1e-9);
+  EXPECT_NEAR(d["pitch"].get<double>(), -0.863332 + 3.0, 5e-7);
+}
+
 struct BadCase { const char* input; const char* expect; };
 
 class CliCylindroidLineDisplacementBad : public ::testing::TestWithParam<BadCase> {};
@@ -167,7 +195,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "alphas": [0, 181]})", "alphas[1]: outside"},
         BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "samples": 0})", "samples: expected an integer"},
         BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "samples": 2.5})", "samples: expected an integer"},
-        BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "samples": 4, "alphas": [1]})", "samples: give either"}),
+        BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "samples": 4, "alphas": [1]})", "samples: give either"},
+        BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "combine": {"mu": [1, 2]}})", "combine: give the two generators"},
+        BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "combine": {"slopes": [1, 2]}})", "combine.mu: missing"},
+        BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "combine": {"slopes": [1], "mu": [1, 2]}})", "combine.slopes: expected an array of two"},
+        BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "combine": {"alphas": [0, 190], "mu": [1, 2]}})", "combine.alphas[1]: outside"},
+        BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "combine": {"slopes": [1, 2], "mu": [0, 0]}})", "combine.mu: "},
+        BadCase{LD("[0,0,1]", "[0,0,0]", "[0,1,0]", "[1,0,0]") R"(, "combine": {"slopes": [1, 2], "mu": [1, 2], "r5": 0}})", "did you mean \"r4\"?"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return "case" + std::to_string(info.index); });
 #undef LD
 

@@ -1,7 +1,7 @@
-// Binary STL export throughput (io::write_mesh: degenerate check, one vertex triple per facet,
-// assimp's stlb writer, temporary + rename) against the floor: fwrite of the same 50-byte facet
+// Binary STL export throughput (io::write_mesh: degenerate check, facet normals, float rounding,
+// the records written to a temporary, rename) against the floor: fwrite of the same 50-byte facet
 // records, already built, to a file in the same directory. Report the ratio of the two times.
-//   build/bin/screwmesh_bench --benchmark_filter=Stl
+//   build/bin/screwmesh_bench --benchmark_filter=Export --benchmark_min_time=1
 // SCREWMESH_BENCH_DIR picks the directory (default: the system temporary directory).
 #include <cstdio>
 #include <cstdlib>
@@ -48,7 +48,7 @@ std::vector<char> stl_records(const Part& part) {
   return out;
 }
 
-void BM_StlBinaryExport(benchmark::State& state) {
+void BM_ExportStlBinary(benchmark::State& state) {
   const Part part = bench_part(int(state.range(0)), 200);
   const auto path = bench_dir() / "screwmesh-bench-export.stl";
   for (auto _ : state) screwmesh::io::write_mesh(std::span(&part, 1), path, screwmesh::io::MeshFormat::stl_binary);
@@ -56,9 +56,9 @@ void BM_StlBinaryExport(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * std::int64_t(84 + 50 * part.mesh.triangle_count()));
   std::filesystem::remove(path);
 }
-BENCHMARK(BM_StlBinaryExport)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExportStlBinary)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
 
-void BM_StlPlainFwrite(benchmark::State& state) {
+void BM_ExportStlPlainFwrite(benchmark::State& state) {
   const Part part = bench_part(int(state.range(0)), 200);
   const std::vector<char> body = stl_records(part);
   const auto path = bench_dir() / "screwmesh-bench-fwrite.stl";
@@ -75,6 +75,6 @@ void BM_StlPlainFwrite(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * std::int64_t(84 + body.size()));
   std::filesystem::remove(path);
 }
-BENCHMARK(BM_StlPlainFwrite)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExportStlPlainFwrite)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
 
 }  // namespace

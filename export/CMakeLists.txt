@@ -8,8 +8,9 @@ find_path(LIB3MF_INCLUDE_DIR Model/COM/NMR_DLLInterfaces.h PATH_SUFFIXES lib3mf 
 find_library(LIB3MF_LIBRARY NAMES 3MF lib3MF REQUIRED)
 # libzip re-packs lib3mf's output without ZIP64 fields, which assimp 5.2 cannot open (write_3mf.cpp).
 # pkg-config, not find_package: Debian's libzip CMake config requires the zipcmp tools to be installed.
+# import_mesh reads a 3MF package's unit with it too. GLOBAL: the export tests edit packages with it.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip>=1.7)
 add_library(screwmesh_lib3mf INTERFACE)
 target_include_directories(screwmesh_lib3mf SYSTEM INTERFACE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(screwmesh_lib3mf INTERFACE ${LIB3MF_LIBRARY})

@@ -10,6 +10,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "millimetres_per_3mf_unit.h"
 #include "screwmesh/export/mesh_format.h"
 #include "screwmesh/geom/input_error.h"
 
@@ -113,7 +114,10 @@ std::vector<geom::Part> import_parts(const std::filesystem::path& path) {
     throw geom::InputError(where, std::string("cannot read mesh file: ") + importer.GetErrorString());
 
   std::vector<geom::Part> parts;
-  const ReadContext ctx{1.0 / file_units_per_millimetre(path), lower_extension(path) == ".3mf"};
+  // assimp hands back the file's numbers: glTF's are metres by the glTF specification, a 3MF's in
+  // the unit its <model> element names.
+  const bool is_3mf = lower_extension(path) == ".3mf";
+  const ReadContext ctx{is_3mf ? millimetres_per_3mf_unit(path) : 1.0 / file_units_per_millimetre(path), is_3mf};
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), ctx, parts);
   if (parts.empty()) throw geom::InputError(where, "the file holds no triangle");
   if (parts.size() == 1 && holds_one_nameless_mesh(path)) parts.front().name = path.stem().string();

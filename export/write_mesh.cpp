@@ -13,6 +13,7 @@
 #include "screwmesh/export/export_error.h"
 #include "screwmesh/export/remove_degenerate_triangles.h"
 #include "write_3mf.h"
+#include "write_stl_binary.h"
 
 namespace screwmesh::io {
 namespace {
@@ -35,31 +36,44 @@ class StagingIOSystem : public Assimp::DefaultIOSystem {
 
 const char* assimp_format_id(MeshFormat f) {
   switch (f) {
-    case MeshFormat::stl_binary: return "stlb";
     case MeshFormat::stl_ascii: return "stl";
     case MeshFormat::obj: return "obj";
     case MeshFormat::ply: return "plyb";
     case MeshFormat::glb: return "glb2";
-    case MeshFormat::threemf: break;
+    case MeshFormat::stl_binary:  // write_stl_binary
+    case MeshFormat::threemf: break;  // write_3mf
   }
   return nullptr;
 }
 
-std::vector<geom::Part> cleaned(std::span<const geom::Part> parts, const std::filesystem::path& path) {
+// Refuses a scene no file can name: no parts, a part without a name, two of one name, a
+// colour that is not finite.
+void check_names(std::span<const geom::Part> parts, const std::filesystem::path& path) {
   if (parts.empty()) throw ExportError(path.string() + ": no parts to write");
   std::set<std::string> names;
-  std::vector<geom::Part> out;
-  out.reserve(parts.size());
   for (const geom::Part& part : parts) {
     if (part.name.empty()) throw ExportError(path.string() + ": a part has no name");
     if (!names.insert(part.name).second)
       throw ExportError(path.string() + ": two parts are named '" + part.name + "'");
     if (!part.color.allFinite()) throw ExportError("part '" + part.name + "': colour is not finite");
-    geom::Part c{part.name, remove_degenerate_triangles(part.mesh, part.name), part.color};
-    if (c.mesh.empty()) throw ExportError("part '" + part.name + "': no triangle to write");
-    out.push_back(std::move(c));
   }
-  return out;
+}
+
+// The parts as a file may hold them (remove_degenerate_triangles): `parts` itself when nothing is
+// to be removed (the common case: a copy of a large mesh costs more than writing its STL),
+// else cleaned copies kept in `copies`. Throws ExportError for refused geometry.
+std::span<const geom::Part> prepared(std::span<const geom::Part> parts, std::vector<geom::Part>& copies) {
+  bool clean = true;
+  for (const geom::Part& part : parts) clean = has_nothing_to_remove(part.mesh, part.name) && clean;
+  if (!clean) {
+    copies.reserve(parts.size());
+    for (const geom::Part& part : parts)
+      copies.push_back({part.name, remove_degenerate_triangles(part.mesh, part.name), part.color});
+  }
+  const std::span<const geom::Part> ready = clean ? parts : std::span<const geom::Part>(copies);
+  for (const geom::Part& part : ready)
+    if (part.mesh.empty()) throw ExportError("part '" + part.name + "': no triangle to write");
+  return ready;
 }
 
 void write_with_assimp(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
@@ -81,7 +95,11 @@ void write_with_assimp(std::span<const geom::Part> parts, const std::filesystem:
 
 std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
                        AtomicOutput& out) {
-  const std::vector<geom::Part> ready = cleaned(parts, path);
+  check_names(parts, path);
+  // Binary STL judges each triangle as it writes it: one pass over the mesh, not two.
+  if (f == MeshFormat::stl_binary) return write_stl_binary(parts, out.temporary_for(path), path);
+  std::vector<geom::Part> copies;
+  const std::span<const geom::Part> ready = prepared(parts, copies);
   if (f == MeshFormat::threemf) write_3mf(ready, out.temporary_for(path));
   else write_with_assimp(ready, path, f, out);
   std::size_t triangles = 0;

@@ -26,7 +26,7 @@ if(SCREWMESH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
 # The export suite also reads 3MF with lib3mf, the 3MF consortium's library, independently of
-# the assimp reader under test.
+# the assimp reader under test, and edits 3MF packages (their unit) with libzip.
 if(TARGET export_tests AND TARGET screwmesh_lib3mf)
-  target_link_libraries(export_tests PRIVATE screwmesh_lib3mf)
+  target_link_libraries(export_tests PRIVATE screwmesh_lib3mf PkgConfig::LIBZIP)
 endif()

@@ -2,12 +2,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "cli_runner.h"
 #include "mesh_fixtures.h"
+#include "screwmesh/export/mesh_format.h"
+#include "screwmesh/export/write_mesh.h"
 
 namespace screwmesh::test {
 namespace {
@@ -113,6 +116,117 @@ TEST(CliCheck, UnreadableFileExitsTwoWithoutAReport) {
     EXPECT_TRUE(r.out.empty()) << bad;
     EXPECT_EQ(r.err.rfind("screwmesh: error: ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+  }
+}
+
+// Σ p0·(p1×p2)/6: the enclosed volume, positive for an outward-oriented closed mesh.
+double signed_volume(const TriangleMesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles) v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
+  return v;
+}
+
+// One file per format the tool writes (io::write_mesh), named STEM-FORMAT.EXT, in all_formats() order.
+std::vector<fs::path> write_every_format(const fs::path& dir, const std::string& stem,
+                                         const std::vector<geom::Part>& parts) {
+  std::vector<fs::path> files;
+  for (const auto f : io::all_formats()) {
+    files.push_back(dir / (stem + "-" + std::string(io::format_name(f)) + std::string(io::extension(f))));
+    io::write_mesh(parts, files.back(), f);
+  }
+  return files;
+}
+
+std::string check_command(const std::vector<fs::path>& files) {
+  std::string cmd = "check";
+  for (const auto& f : files) cmd += " '" + f.string() + "'";
+  return cmd;
+}
+
+TEST(CliCheck, EveryFormatTheToolWritesReadsBackValidWithItsCountAndVolume) {
+  // Two parts, so that the formats that keep parts apart (OBJ, glTF, 3MF) are read whole.
+  TempDir dir;
+  const std::vector<geom::Part> parts = {{"torus", torus_mesh(10, 3, 24, 12), Vec3(0.2, 0.3, 0.9)},
+                                         {"box", box_at(Vec3(20.5, -1.25, 0.75), Vec3(2, 3, 4)), Vec3(0.8, 0.1, 0.1)}};
+  const std::size_t triangles = 24 * 12 * 2 + 12;
+  const double volume = signed_volume(parts[0].mesh) + 24.0;
+  const auto files = write_every_format(dir.path, "solid", parts);
+  const auto r = run_cli(check_command(files));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["files"].size(), files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const json& f = j["files"][i];
+    SCOPED_TRACE(files[i].filename().string());
+    EXPECT_EQ(f["path"], files[i].string());
+    EXPECT_EQ(f["triangles"], triangles);
+    EXPECT_EQ(f["closed"], true);
+    EXPECT_EQ(f["manifold"], true);
+    EXPECT_EQ(f["outward"], true);
+    EXPECT_EQ(f["self_intersecting"], false);
+    EXPECT_NEAR(f["volume"].get<double>(), volume, 1e-5 * volume);  // float32 coordinates
+    EXPECT_EQ(f["components"], 2);
+    EXPECT_EQ(f["valid"], true);
+  }
+}
+
+TEST(CliCheck, OpenOrFlippedMeshInEveryFormatExitsThreeWithTheFlagThatFails) {
+  TempDir dir;
+  TriangleMesh open = torus_mesh(10, 3, 24, 12);
+  open.triangles.erase(open.triangles.begin() + 40, open.triangles.begin() + 42);  // one quad out: a hole
+  TriangleMesh flipped = torus_mesh(10, 3, 24, 12);
+  std::swap(flipped.triangles[40][1], flipped.triangles[40][2]);
+  const auto open_files = write_every_format(dir.path, "open", {{"open", open, Vec3(0.5, 0.5, 0.5)}});
+  const auto flipped_files = write_every_format(dir.path, "flipped", {{"flipped", flipped, Vec3(0.5, 0.5, 0.5)}});
+  auto files = open_files;
+  files.insert(files.end(), flipped_files.begin(), flipped_files.end());
+  const auto r = run_cli(check_command(files));
+  ASSERT_EQ(r.exit_code, 3) << r.err << r.out;
+  const json report = json::parse(r.out)["files"];
+  ASSERT_EQ(report.size(), files.size());
+  for (std::size_t i = 0; i < open_files.size(); ++i) {
+    const json& f = report[i];
+    SCOPED_TRACE(open_files[i].filename().string());
+    EXPECT_EQ(f["triangles"], open.triangle_count());
+    EXPECT_EQ(f["closed"], false);
+    EXPECT_EQ(f["outward"], false);
+    EXPECT_EQ(f["valid"], false);
+  }
+  for (std::size_t i = 0; i < flipped_files.size(); ++i) {
+    const json& f = report[open_files.size() + i];
+    SCOPED_TRACE(flipped_files[i].filename().string());
+    EXPECT_EQ(f["triangles"], flipped.triangle_count());
+    EXPECT_EQ(f["closed"], true);  // every edge has its two faces; one face runs the wrong way
+    EXPECT_EQ(f["outward"], false);
+    EXPECT_EQ(f["valid"], false);
+  }
+}
+
+TEST(CliCheck, UnreadableFileOfAnyKindIsOneErrorLineNamingIt) {
+  TempDir dir;
+  const geom::Part cube{"cube", box_at(Vec3::Zero(), Vec3::Ones()), Vec3(1, 0, 0)};
+  const auto good = dir.path / "good.stl";
+  io::write_mesh(std::span(&cube, 1), good, io::MeshFormat::stl_binary);
+  // Truncated copies of files the tool writes, a directory, an empty file, text in a .3mf.
+  std::vector<fs::path> bad = {dir.path / "a-directory.stl", dir.path / "empty.ply", dir.path / "text.3mf"};
+  fs::create_directories(bad[0]);
+  std::ofstream(bad[1]).flush();
+  std::ofstream(bad[2]) << "not a zip package";
+  for (const auto f : {io::MeshFormat::stl_binary, io::MeshFormat::glb, io::MeshFormat::threemf}) {
+    const auto whole = dir.path / ("whole" + std::string(io::extension(f)));
+    io::write_mesh(std::span(&cube, 1), whole, f);
+    const std::string bytes = slurp(whole);
+    bad.push_back(dir.path / ("truncated-" + std::string(io::format_name(f)) + std::string(io::extension(f))));
+    std::ofstream(bad.back(), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  for (const auto& path : bad) {
+    SCOPED_TRACE(path.filename().string());
+    const auto r = run_cli(check_command({good, path}));
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(r.err.rfind("screwmesh: error: " + path.string() + ": ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.err.ends_with('\n')) << r.err;
   }
 }
 

@@ -1,6 +1,8 @@
 // Degenerate triangles never reach a file: one that repeats an index is dropped (the solid stays
 // closed), one of zero area with three distinct corners is refused, as are broken indices and
 // non-finite coordinates. A refused write leaves nothing behind.
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include "export_fixture.h"
@@ -58,7 +60,13 @@ TEST_F(DegenerateExport, RepeatedIndexTrianglesAreDroppedFromEveryFormat) {
   for (const auto f : io::all_formats()) {
     SCOPED_TRACE(std::string(io::format_name(f)));
     const auto path = dir / ("ico" + std::string(io::extension(f)));
-    io::write_mesh(std::span(&part, 1), path, f);
+    EXPECT_EQ(io::write_mesh(std::span(&part, 1), path, f), triangles);
+    if (f == io::MeshFormat::stl_binary) {  // the facet count in the header is the count written
+      EXPECT_EQ(std::filesystem::file_size(path), 84 + 50 * triangles);
+      std::uint32_t count = 0;
+      std::memcpy(&count, slurp(path).data() + 80, 4);
+      EXPECT_EQ(count, triangles);
+    }
     const TriangleMesh back = io::import_mesh(path);
     EXPECT_EQ(back.triangle_count(), triangles);
     EXPECT_TRUE(closed_and_oriented(back));

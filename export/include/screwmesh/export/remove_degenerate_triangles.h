@@ -15,4 +15,9 @@ namespace screwmesh::io {
 geom::TriangleMesh remove_degenerate_triangles(const geom::TriangleMesh& mesh,
                                                std::string_view part_name);
 
+// Checks mesh as remove_degenerate_triangles does, with the same refusals, without copying it:
+// true when that would return mesh unchanged (no triangle repeats an index, every vertex is used),
+// so that the mesh may be written as it is.
+bool has_nothing_to_remove(const geom::TriangleMesh& mesh, std::string_view part_name);
+
 }  // namespace screwmesh::io

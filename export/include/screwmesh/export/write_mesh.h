@@ -11,9 +11,10 @@ namespace screwmesh::io {
 
 // Writes parts to path in format f, lengths in millimetres (glTF: metres, file_units_per_millimetre).
 // OBJ, glTF and 3MF keep one named node, mesh and material colour per part; STL and PLY hold their
-// union. Triangles repeating an index are dropped first (remove_degenerate_triangles). STL gets a
-// vertex triple of its own per facet, so that each written facet normal is the facet's own normal
-// (assimp's STL writer averages the vertex normals of a facet); OBJ, PLY and glTF get
+// union. Triangles repeating an index are dropped first (remove_degenerate_triangles). Every
+// STL facet normal is the normal of the facet's own stored corners: binary STL is written here
+// (50-byte records; assimp's stlb path cost 20-30 times the plain write), ASCII STL by assimp
+// from a vertex triple per facet (its STL writer averages the vertex normals of a facet); OBJ, PLY and glTF get
 // angle-weighted vertex normals split at creases of more than 30°; 3MF has no normals. OBJ also
 // writes path with extension .mtl. Staged into `out`: nothing appears until out.commit().
 // Returns the number of triangles written. Throws ExportError: empty or duplicate part names, no

@@ -1,0 +1,99 @@
+#include "write_stl_binary.h"
+
+#include <array>
+#include <bit>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "screwmesh/export/export_error.h"
+#include "stored_triangle.h"
+
+namespace screwmesh::io {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "binary STL is little-endian: add byte swapping");
+static_assert(sizeof(float) == 4);
+
+constexpr std::size_t kRecord = 50;        // 12 floats + a 2-byte attribute word
+constexpr std::size_t kChunkFacets = 20000;  // 1 MB a write: fewer, larger writes cost the kernel less
+
+using File = std::unique_ptr<std::FILE, decltype(&std::fclose)>;
+
+[[noreturn]] void fail(const std::filesystem::path& shown, int error) {
+  throw ExportError(shown.string() + ": " + std::strerror(error));
+}
+
+// The header: any text but one starting with "solid", which readers take for ASCII STL.
+std::array<char, 80> header() {
+  std::array<char, 80> h{};
+  constexpr std::string_view text = "binary STL, millimetres, written by screwmesh";
+  std::memcpy(h.data(), text.data(), text.size());
+  return h;
+}
+
+// The record of facet s at `out`: unit normal, corners, attribute 0.
+void put_facet(const StoredTriangle& s, char* out) {
+  const geom::Vec3 n = s.area_normal.normalized();
+  const geom::Vec3 *a = &s.corner[0], *b = &s.corner[1], *c = &s.corner[2];
+  const float f[12] = {float(n.x()),  float(n.y()),  float(n.z()),  float(a->x()), float(a->y()), float(a->z()),
+                       float(b->x()), float(b->y()), float(b->z()), float(c->x()), float(c->y()), float(c->z())};
+  std::memcpy(out, f, sizeof f);
+  std::memset(out + sizeof f, 0, 2);
+}
+
+// The chunk buffer, kept per thread: fresh memory of this size costs a page fault per 4 KB on
+// every call, more than the records' arithmetic.
+std::vector<char>& chunk_buffer() {
+  thread_local std::vector<char> buffer(kChunkFacets * kRecord);
+  return buffer;
+}
+
+}  // namespace
+
+std::size_t write_stl_binary(std::span<const geom::Part> parts, const std::filesystem::path& file,
+                             const std::filesystem::path& shown) {
+  std::size_t triangles = 0;
+  for (const geom::Part& p : parts) triangles += p.mesh.triangle_count();
+  if (triangles > std::numeric_limits<std::uint32_t>::max())
+    throw ExportError(shown.string() + ": " + std::to_string(triangles) + " facets do not fit a binary STL");
+
+  File out(std::fopen(file.c_str(), "wb"), &std::fclose);
+  if (!out) fail(shown, errno);
+  const auto h = header();
+  auto count = std::uint32_t(triangles);  // rewritten at the end if triangles were dropped
+  if (std::fwrite(h.data(), 1, h.size(), out.get()) != h.size() || std::fwrite(&count, 4, 1, out.get()) != 1)
+    fail(shown, errno);
+
+  std::vector<char>& chunk = chunk_buffer();
+  std::size_t facets = 0, in_chunk = 0;
+  auto flush = [&] {
+    if (std::fwrite(chunk.data(), kRecord, in_chunk, out.get()) != in_chunk) fail(shown, errno);
+    in_chunk = 0;
+  };
+  for (const geom::Part& part : parts) {
+    const std::size_t before = facets;
+    for (std::size_t t = 0; t < part.mesh.triangles.size(); ++t) {
+      const auto s = stored_triangle(part.mesh, t, part.name);
+      if (!s) continue;
+      put_facet(*s, chunk.data() + kRecord * in_chunk);
+      ++facets;
+      if (++in_chunk == kChunkFacets) flush();
+    }
+    if (facets == before) throw ExportError("part '" + part.name + "': no triangle to write");
+  }
+  flush();
+  if (facets != count) {
+    count = std::uint32_t(facets);
+    if (std::fseek(out.get(), 80, SEEK_SET) != 0 || std::fwrite(&count, 4, 1, out.get()) != 1) fail(shown, errno);
+  }
+  if (std::fclose(out.release()) != 0) fail(shown, errno);
+  return facets;
+}
+
+}  // namespace screwmesh::io

@@ -1,0 +1,27 @@
+// The formats offered: each name parses back to its format; assimp's formats that do not
+// re-import (binary fbx, stp; STACK.md) are not offered; glTF alone is in metres.
+#include <gtest/gtest.h>
+
+#include "screwmesh/export/mesh_format.h"
+
+namespace screwmesh::test {
+namespace {
+
+TEST(MeshFormat, NamesParseBackAndFormatsThatDoNotReimportAreNotOffered) {
+  for (const auto f : io::all_formats()) EXPECT_EQ(io::parse_format(io::format_name(f)), f);
+  EXPECT_EQ(io::all_formats().size(), 6u);
+  for (const char* name : {"fbx", "stp", "step", "stlb", "glb2", "STL", ""})
+    EXPECT_EQ(io::parse_format(name), std::nullopt) << name;
+}
+
+TEST(MeshFormat, OnlyGltfIsInMetresAndItsFilesAreJudgedSoByExtension) {
+  for (const auto f : io::all_formats())
+    EXPECT_EQ(io::file_units_per_millimetre(f), f == io::MeshFormat::glb ? 1e-3 : 1.0) << io::format_name(f);
+  EXPECT_EQ(io::file_units_per_millimetre(std::filesystem::path("a/b.GLB")), 1e-3);
+  EXPECT_EQ(io::file_units_per_millimetre(std::filesystem::path("b.gltf")), 1e-3);
+  for (const char* p : {"b.stl", "b.obj", "b.ply", "b.3mf", "glb"})
+    EXPECT_EQ(io::file_units_per_millimetre(std::filesystem::path(p)), 1.0) << p;
+}
+
+}  // namespace
+}  // namespace screwmesh::test

@@ -15,7 +15,8 @@ set(fuzz_sources
   ${PROJECT_SOURCE_DIR}/cli/cmd_screw.cpp
   ${PROJECT_SOURCE_DIR}/cli/cmd_cylindroid.cpp
   ${PROJECT_SOURCE_DIR}/cli/cylindroid_of_line_displacement.cpp
-  ${PROJECT_SOURCE_DIR}/cli/cylindroid_of_screws.cpp)
+  ${PROJECT_SOURCE_DIR}/cli/cylindroid_of_screws.cpp
+  ${PROJECT_SOURCE_DIR}/cli/generator_combination_json.cpp)
 file(GLOB geom_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/geom/*.cpp)
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(fuzz_exe ${CMAKE_BINARY_DIR}/bin/fuzz_json_inputs)

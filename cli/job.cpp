@@ -1,5 +1,7 @@
 #include "job.h"
 
+#include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "model.h"
@@ -65,7 +67,7 @@ json export_stage(const RunSpec& spec, const Model& model, const fs::path& root)
 }
 
 // The scene a preset shows: one the geometry stage made, or "parts" (every solid).
-raytrace::Figure scene_for(const FigureSpec& f, const Model& model) {
+raytrace::Figure scene_for(const FigureSpec& f, const Model& model, const std::string& field) {
   if (const auto it = model.scenes.find(f.preset); it != model.scenes.end()) return it->second;
   if (f.preset == "parts") {
     raytrace::Figure fig;
@@ -75,24 +77,59 @@ raytrace::Figure scene_for(const FigureSpec& f, const Model& model) {
   }
   std::string known = "parts";
   for (const auto& [name, scene] : model.scenes) known += ", " + name;
-  throw geom::InputError("figures: preset", "\"" + f.preset + "\" is not one of " + known);
+  for (const auto& [name, motion] : model.motions)
+    if (!model.scenes.count(name)) known += ", " + name;
+  throw geom::InputError(field + ".preset", "\"" + f.preset + "\" is not one of " + known);
 }
 
+// The spec's size and look on a preset's scene; its view unless the spec names one.
+raytrace::Figure styled(raytrace::Figure fig, const FigureSpec& f) {
+  if (!f.view.empty()) fig.view = raytrace::View::named(f.view);
+  fig.options.width = f.width;
+  fig.options.height = f.height;
+  fig.options.samples_per_pixel = f.samples;
+  fig.options.background = f.transparent ? raytrace::Background::transparent : raytrace::Background::white;
+  fig.options.progress = false;  // the run's own bar counts figures
+  return fig;
+}
+
+// A motion's frames at equal steps of the input angle over one turn, from the build pose.
+std::vector<raytrace::Figure> sequence_frames(const FigureSpec& f, int frames,
+                                              const std::function<raytrace::Figure(double)>& motion) {
+  std::vector<raytrace::Figure> out;
+  for (int k = 0; k < frames; ++k) out.push_back(styled(motion(2.0 * M_PI * k / frames), f));
+  return out;
+}
+
+// A preset that only moves renders this many frames unless the spec says.
+constexpr int kDefaultFrames = 24;
+
+// Each figure (a sequence counts as one) calls figure_done when its files are written.
 json figure_stage(const RunSpec& spec, const Model& model, const fs::path& root,
                   const std::function<void()>& figure_done) {
   json rows = json::array();
-  for (const FigureSpec& f : spec.figures) {
-    raytrace::Figure fig = scene_for(f, model);
-    fig.view = raytrace::View::named(f.view);
-    fig.options.width = f.width;
-    fig.options.height = f.height;
-    fig.options.samples_per_pixel = f.samples;
-    fig.options.background = f.transparent ? raytrace::Background::transparent : raytrace::Background::white;
-    fig.options.progress = false;  // the run's own bar counts figures
-    const fs::path path = root / "figures" / (f.name + ".png");
-    fs::create_directories(path.parent_path());
-    raytrace::write_figure(fig, path);
+  const fs::path dir = root / "figures";
+  const auto row = [&](const fs::path& path, const FigureSpec& f) {
     rows.push_back({{"path", fs::relative(path, root).string()}, {"width", f.width}, {"height", f.height}});
+  };
+  for (std::size_t i = 0; i < spec.figures.size(); ++i) {
+    const FigureSpec& f = spec.figures[i];
+    const std::string field = index_path("figures", i);
+    const auto motion = model.motions.find(f.preset);
+    const bool still = model.scenes.count(f.preset) || f.preset == "parts";
+    const int frames = f.frames > 0 ? f.frames : still ? 0 : kDefaultFrames;
+    fs::create_directories(dir);
+    if (frames == 0 || (still && motion == model.motions.end())) {
+      if (frames > 0) throw geom::InputError(field + ".frames", "preset \"" + f.preset + "\" does not move");
+      const fs::path path = dir / (f.name + ".png");
+      raytrace::write_figure(styled(scene_for(f, model, field), f), path);
+      row(path, f);
+      figure_done();
+      continue;
+    }
+    if (motion == model.motions.end()) scene_for(f, model, field);  // throws: an unknown preset
+    for (const fs::path& path : raytrace::write_sequence(sequence_frames(f, frames, motion->second), dir, f.name))
+      row(path, f);
     figure_done();
   }
   return rows;

@@ -1,5 +1,6 @@
 // The geometry stage for the cylindroid tasks: the numbers of `screwmesh cylindroid`, the
-// printable solid and the string model of the surface, and the figure of Ramahi-Tokad Fig. 2.
+// printable solid and the string model of the surface, and the figures of Ramahi-Tokad Fig. 2
+// and Perez Gracia Figs. 3.1-3.2.
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +11,7 @@
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 #include "screwmesh/raytrace/paper_figures.h"
+#include "screwmesh/raytrace/perez_gracia_figures.h"
 #include "subcommands.h"
 
 namespace screwmesh::cli {
@@ -56,7 +58,7 @@ Model line_displacement_model(const RunSpec& spec) {
   const raytrace::FscRanges ranges{-M_PI + 0.001, M_PI - 0.001, -t, t};
   const mesh::RuledSurface shown =
       mesh::finite_screw_cylindroid_surface(c, ranges.alpha0, ranges.alpha1, ranges.t0, ranges.t1);
-  m.scenes["cylindroid"] =
+  m.scenes["ramahi-tokad-fig2"] = m.scenes["cylindroid"] =
       raytrace::ramahi_tokad_figure2(c, mesh::ruled_surface_mesh(shown, spec.chordal_error_mm), ranges);
   return m;
 }
@@ -70,22 +72,22 @@ Model screws_model(const RunSpec& spec) {
                                                        read_screw(spec.task[1], "task.screws[1]"));
   const double reach = kReach * std::max(c.amplitude, 1e-3 * std::max(1.0, (c.foot_a - c.foot_b).norm()));
   m.scale_mm = model_scale(spec, 2.0 * reach);
-  const geom::RigidTransform frame{c.principal_frame.rotation, m.scale_mm * c.principal_frame.translation};
+  const geom::TwoScrewCylindroid mm = scaled_cylindroid(c, m.scale_mm);
   const double t = reach * m.scale_mm;
-  const mesh::RuledSurface s = mesh::cylindroid_surface(frame, m.scale_mm * c.amplitude, -0.5 * M_PI, 0.5 * M_PI, -t, t);
-  add_surface_solids(spec, s, mesh::cylindroid_nodal_line(frame), m);
-  raytrace::Figure fig;
-  fig.parts = {{"cylindroid", mesh::ruled_surface_mesh(s, spec.chordal_error_mm), kSurfaceColor}};
-  const geom::Vec3 centre = frame.translation;
-  const raytrace::FigurePalette palette;
-  fig.lines = {{{centre - t * c.max_axis_direction(), centre + t * c.max_axis_direction()}, palette.axis_max, 0.0},
-               {{centre - t * c.min_axis_direction(), centre + t * c.min_axis_direction()}, palette.axis_min, 0.0},
-               {{centre - t * c.nodal_direction(), centre + t * c.nodal_direction()}, palette.nodal_line, 0.0}};
-  m.scenes["cylindroid"] = fig;
+  const mesh::RuledSurface s = mesh::cylindroid_surface(mm.principal_frame, mm.amplitude, -0.5 * M_PI, 0.5 * M_PI, -t, t);
+  add_surface_solids(spec, s, mesh::cylindroid_nodal_line(mm.principal_frame), m);
+  const geom::TriangleMesh shown = mesh::ruled_surface_mesh(s, spec.chordal_error_mm);
+  m.scenes["perez-gracia-fig3.1"] = raytrace::two_screw_cylindroid_figure(mm, shown, t);
+  m.scenes["perez-gracia-fig3.2"] = m.scenes["cylindroid"] = raytrace::principal_axes_figure(mm, shown, t);
   return m;
 }
 
 }  // namespace
+
+geom::TwoScrewCylindroid scaled_cylindroid(const geom::TwoScrewCylindroid& c, double k) {
+  const auto scaled = [k](const geom::Screw& s) { return geom::Screw{{s.axis.direction, k * s.axis.moment}, k * s.pitch}; };
+  return geom::TwoScrewCylindroid::from_screws(scaled(c.screw_a), scaled(c.screw_b));
+}
 
 Model build_cylindroid_model(const RunSpec& spec) {
   if (spec.task_kind == "line_displacement") return line_displacement_model(spec);

@@ -2,6 +2,7 @@
 // tetrahedron and link parts, with the figures of Perez Gracia Figs. 4.5 and 6.1-6.5.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "model.h"
 #include "screwmesh/geom/bennett_linkage.h"
@@ -12,6 +13,7 @@
 #include "screwmesh/mesh/link_collisions.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 #include "screwmesh/mesh/tetrahedron_solid.h"
+#include "screwmesh/raytrace/perez_gracia_figures.h"
 #include "subcommands.h"
 
 namespace screwmesh::cli {
@@ -25,14 +27,14 @@ const std::array<geom::Vec3, 4> kLinkColors = {geom::Vec3(0.75, 0.20, 0.15), geo
 
 geom::Line scaled(const geom::Line& l, double k) { return {l.direction, k * l.moment}; }
 
-// The joint axes drawn as long thin lines through their feet.
-std::vector<raytrace::Polyline> axis_lines(const geom::BennettPose& pose, double half_length) {
-  std::vector<raytrace::Polyline> out;
-  for (int i = 0; i < 4; ++i) {
-    const geom::Vec3 c = pose.feet[i], d = pose.axes[i].direction;
-    out.push_back({{c - half_length * d, c + half_length * d}, geom::Vec3(0.1, 0.1, 0.1), 0.0});
-  }
-  return out;
+// The presets that draw the links, which are then made even when no link solid is asked for.
+const std::vector<std::string> kLinkFigures = {"bennett-linkage", "bennett-motion", "perez-gracia-fig6.2",
+                                               "perez-gracia-fig6.4", "perez-gracia-fig6.5"};
+
+bool figures_need_links(const RunSpec& spec) {
+  return std::any_of(spec.figures.begin(), spec.figures.end(), [](const FigureSpec& f) {
+    return std::count(kLinkFigures.begin(), kLinkFigures.end(), f.preset) > 0;
+  });
 }
 
 std::vector<geom::Part> link_parts(const std::array<geom::TriangleMesh, 4>& links) {
@@ -73,6 +75,43 @@ auto under_task(const RunSpec& spec, F read) {
   }
 }
 
+
+// The figures of Perez Gracia Figs. 2.6, 3.1, 3.2, 4.5, 6.1-6.5 (and the older names of three of
+// them), and the linkage's motion. `size` is the longest link (mm).
+void add_figures(Model& m, const geom::RRSynthesis& syn, const geom::BennettLinkage& linkage,
+                 const mesh::RuledSurface& surface, const mesh::BennettLinkParts& links,
+                 const std::array<geom::TriangleMesh, 4>& posed_links, const geom::BennettPose& assembled,
+                 const geom::BennettPose& pose, double size, double chordal_error) {
+  const double reach = 1.2 * size;
+  const geom::TwoScrewCylindroid c = scaled_cylindroid(syn.cylindroid, m.scale_mm);
+  const geom::TriangleMesh shown = mesh::ruled_surface_mesh(surface, chordal_error);
+  const std::vector<geom::Part> posed = links.links[0].empty() ? std::vector<geom::Part>{} : link_parts(posed_links);
+  using namespace raytrace;
+  auto& s = m.scenes;
+  s["perez-gracia-fig2.6"] = constraint_manifold_figure(linkage, c, shown, reach);
+  s["perez-gracia-fig3.1"] = two_screw_cylindroid_figure(c, shown, reach);
+  s["perez-gracia-fig3.2"] = principal_axes_figure(c, shown, reach);
+  s["perez-gracia-fig4.5"] = s["tetrahedron"] = tetrahedron_figure(pose, c, mesh::tetrahedron_solid(pose.feet), reach);
+  s["perez-gracia-fig6.1"] = joint_axes_and_screws_figure(pose, c, reach);
+  s["perez-gracia-fig6.2"] = s["perez-gracia-fig6.4"] = s["bennett-linkage"] =
+      bennett_linkage_figure(assembled, posed, c, reach);
+  s["perez-gracia-fig6.3"] = s["cylindroid"] = linkage_cylindroid_figure(pose, c, shown, {}, reach);
+  s["perez-gracia-fig6.5"] = linkage_cylindroid_figure(assembled, c, shown, posed, reach);
+  // The motion through the whole cycle, from the build pose; links that collide are drawn as
+  // they are (docs/spec.md).
+  const auto parts = std::make_shared<const mesh::BennettLinkParts>(links);
+  const auto linkage_at = [linkage, parts, c, reach](double theta) {
+    const geom::BennettPose p = linkage.at(linkage.reference_angle + theta);
+    const bool solid = !parts->links[0].empty();
+    Figure f = bennett_linkage_figure(p, solid ? link_parts(mesh::posed_links(*parts, p.axes)) : std::vector<geom::Part>{},
+                                      c, reach);
+    f.name = "bennett-motion";
+    return f;
+  };
+  for (const char* name : {"bennett-motion", "bennett-linkage", "perez-gracia-fig6.2", "perez-gracia-fig6.4"})
+    m.motions[name] = linkage_at;
+}
+
 }  // namespace
 
 Model build_synthesis_model(const RunSpec& spec) {
@@ -97,7 +136,8 @@ Model build_synthesis_model(const RunSpec& spec) {
   lo.clearance = spec.clearance_mm;
   lo.chordal_error = spec.chordal_error_mm;
   const bool want_links = std::count(spec.solids.begin(), spec.solids.end(), "links") ||
-                          std::count(spec.solids.begin(), spec.solids.end(), "assembly");
+                          std::count(spec.solids.begin(), spec.solids.end(), "assembly") ||
+                          figures_need_links(spec);
   const mesh::BennettLinkParts links = want_links ? mesh::bennett_link_parts(pose.axes, lo) : mesh::BennettLinkParts{};
   double angle_deg = std::isnan(spec.assembly_angle_deg) ? 0.0 : spec.assembly_angle_deg;
   json sweep;
@@ -132,21 +172,7 @@ Model build_synthesis_model(const RunSpec& spec) {
     }
   }
 
-  // Figures: the linkage (Perez Gracia Figs. 6.1, 6.2, 6.4), with its cylindroid (6.3, 6.5), and
-  // the tetrahedron (4.5).
-  const double line_half = 1.2 * k * std::max(unit.a, unit.b);
-  raytrace::Figure linkage_fig;
-  linkage_fig.parts = want_links ? link_parts(posed) : std::vector<geom::Part>{};
-  linkage_fig.lines = axis_lines(assembled, line_half);
-  m.scenes["bennett-linkage"] = linkage_fig;
-  raytrace::Figure cyl_fig;
-  cyl_fig.parts = {{"cylindroid", mesh::ruled_surface_mesh(surface, spec.chordal_error_mm), kSurfaceColor}};
-  cyl_fig.lines = axis_lines(pose, line_half);
-  m.scenes["cylindroid"] = cyl_fig;
-  raytrace::Figure tet_fig;
-  tet_fig.parts = {{"tetrahedron", mesh::tetrahedron_solid(pose.feet), kTetraColor}};
-  tet_fig.lines = axis_lines(pose, line_half);
-  m.scenes["tetrahedron"] = tet_fig;
+  add_figures(m, syn, linkage, surface, links, posed, assembled, pose, k * std::max(unit.a, unit.b), spec.chordal_error_mm);
   return m;
 }
 

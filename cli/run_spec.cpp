@@ -58,7 +58,7 @@ int pixels(const json& j, const std::string& path) {
 }
 
 FigureSpec parse_figure(const json& j, const std::string& path, std::size_t index) {
-  check_keys(j, path, {"name", "preset", "view", "width", "height", "samples", "transparent"});
+  check_keys(j, path, {"name", "preset", "view", "width", "height", "samples", "transparent", "frames"});
   FigureSpec f;
   const json& preset = require(j, path, "preset");
   if (!preset.is_string() || preset.get<std::string>().empty())
@@ -78,6 +78,11 @@ FigureSpec parse_figure(const json& j, const std::string& path, std::size_t inde
   if (j.contains("transparent")) {
     if (!j["transparent"].is_boolean()) throw InputError(child_path(path, "transparent"), "expected true or false");
     f.transparent = j["transparent"].get<bool>();
+  }
+  if (j.contains("frames")) {
+    const double n = read_number(j["frames"], child_path(path, "frames"));
+    if (n < 1 || n > 720 || n != std::floor(n)) throw InputError(child_path(path, "frames"), "expected an integer in [1, 720]");
+    f.frames = static_cast<int>(n);
   }
   return f;
 }

@@ -13,10 +13,11 @@ namespace screwmesh::cli {
 struct FigureSpec {
   std::string name;                 // output file stem, figures/NAME.png
   std::string preset;               // what to draw (see docs/spec.md)
-  std::string view = "isometric";   // isometric | front | top | side
+  std::string view;                 // isometric | front | top | side; empty: the preset's own view
   int width = 1920, height = 1080;  // pixels
   int samples = 4;                  // samples per pixel
   bool transparent = false;         // RGBA with alpha 0 where nothing is
+  int frames = 0;                   // > 0: an image sequence of the preset's motion, NAME-0000.png …
 };
 
 struct RunSpec {

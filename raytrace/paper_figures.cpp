@@ -3,18 +3,13 @@
 
 namespace screwmesh::raytrace {
 
-namespace {
-
-// The classical view of a cylindroid: its nodal line upright, seen from between its principal
-// axes (35° from the first) and 20° above the plane they span, so that both axes and the
-// surface's fold read at once.
-View cylindroid_view(const Vec3& nodal, const Vec3& axis_first, const Vec3& axis_second) {
-  const double az = 35.0 * M_PI / 180.0, el = 20.0 * M_PI / 180.0;
+// From between the axes and a little above them, both axes and the surface's fold read at once.
+View cylindroid_view(const Vec3& nodal, const Vec3& axis_first, const Vec3& axis_second,
+                     double elevation_deg) {
+  const double az = 35.0 * M_PI / 180.0, el = elevation_deg * M_PI / 180.0;
   const Vec3 across = std::cos(az) * axis_first + std::sin(az) * axis_second;
   return View::from(std::cos(el) * across + std::sin(el) * nodal, nodal);
 }
-
-}  // namespace
 
 geom::FiniteScrewCylindroid ramahi_tokad_example1() {
   return geom::FiniteScrewCylindroid(Vec3(0, 0.86602, 0.5), Vec3(8, 1.73205, 1),

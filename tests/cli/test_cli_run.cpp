@@ -109,7 +109,7 @@ TEST_F(CliRun, DefaultSampleSpecIsValid) {
   // Perez Gracia 5.3.1 on ERRATA's reading: the Bennett linkage of the Tsai-Roth task.
   EXPECT_NEAR(report["synthesis"]["bennett"]["r"].get<double>(), 0.7649541536, 5e-11);
   EXPECT_NEAR(report["synthesis"]["bennett"]["p"].get<double>(), 2.2236487496, 5e-11);
-  // Every kind of solid in every default format, each valid, and the three figures.
+  // Every kind of solid in every default format, each valid, and Figs. 6.1-6.3 and 4.5.
   const json manifest = json::parse(slurp(dir / "out" / "manifest.json"));
   std::set<std::string> kinds, formats;
   for (const auto& o : manifest["outputs"]) {
@@ -121,7 +121,7 @@ TEST_F(CliRun, DefaultSampleSpecIsValid) {
   }
   EXPECT_EQ(kinds, (std::set<std::string>{"assembly", "cylindroid", "link", "tetrahedron"}));
   EXPECT_EQ(formats, (std::set<std::string>{"stl", "3mf", "glb", "obj"}));
-  EXPECT_EQ(manifest["figures"].size(), 3u);
+  EXPECT_EQ(manifest["figures"].size(), 4u);
   for (const auto& f : manifest["figures"])
     EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out" / f["path"].get<std::string>())) << f.dump();
 }

@@ -16,7 +16,17 @@ struct FigurePalette {
   Vec3 nodal_line = Vec3(0.05, 0.05, 0.05);
   Vec3 axis_max = Vec3(0.75, 0.08, 0.06);     // principal axis of the largest pitch
   Vec3 axis_min = Vec3(0.06, 0.22, 0.70);     // principal axis of the smallest pitch
+  Vec3 screw_a = Vec3(0.10, 0.50, 0.20);      // generating screws S_A (S12) and S_B (S13)
+  Vec3 screw_b = Vec3(0.55, 0.15, 0.60);
+  Vec3 dyad_1 = Vec3(0.15, 0.15, 0.15);       // joint axes of the dyad G–W
+  Vec3 dyad_2 = Vec3(0.08, 0.30, 0.36);       // joint axes of the dyad H–V
+  Vec3 link_line = Vec3(0.40, 0.40, 0.42);    // common normals of consecutive joints (the links)
 };
+
+// The classical view of a cylindroid: its nodal line upright, seen from between its principal
+// axes (35° from axis_first toward axis_second) and elevation_deg above the plane they span.
+View cylindroid_view(const Vec3& nodal, const Vec3& axis_first, const Vec3& axis_second,
+                     double elevation_deg = 20.0);
 
 // Ramahi-Tokad Example 1: g1 = (0, 0.86602, 0.5), v1 = (8, 1.73205, 1), g2 = (0, −0.86602, 0.5),
 // v2 = (−8, −3.4641, 2), so that d = 8, h = 2 and β = π/3 (eq. 35).

@@ -1,0 +1,165 @@
+// Perez Gracia's figures as presets: which lines each draws, and from where it is seen.
+#include "screwmesh/raytrace/perez_gracia_figures.h"
+
+#include <algorithm>
+
+#include "screwmesh/geom/finite_screw.h"
+
+namespace screwmesh::raytrace {
+
+namespace {
+
+// Tube radii relative to the drawn lines' half length: thin generators, bolder axes.
+double thin(double reach) { return 0.005 * reach; }
+double bold(double reach) { return 0.01 * reach; }
+
+Polyline through(const Vec3& centre, const Vec3& direction, double half, const Vec3& color,
+                 double radius) {
+  return {{centre - half * direction, centre + half * direction}, color, radius};
+}
+
+// The nodal line over the surface's ends z0 ± A (eq. 3.16) and any extra points on it, a little
+// beyond, so that it reads as a line even when A is small.
+Polyline nodal_segment(const geom::TwoScrewCylindroid& c, double reach, const Vec3& color,
+                       std::vector<Vec3> on_it = {}) {
+  const Vec3 z = c.nodal_direction(), o = c.centre();
+  for (const Vec3& e : c.ends()) on_it.push_back(e);
+  double lo = 0, hi = 0;
+  for (const Vec3& p : on_it) {
+    lo = std::min(lo, z.dot(p - o));
+    hi = std::max(hi, z.dot(p - o));
+  }
+  const double over = std::max(0.15 * (hi - lo), 0.1 * reach);
+  return {{o + (lo - over) * z, o + (hi + over) * z}, color, bold(reach)};
+}
+
+// The joint axes G, W, V, H of a pose through their feet, coloured by dyad (G–W, H–V).
+void add_joint_axes(Figure& f, const geom::BennettPose& pose, double reach, const FigurePalette& palette) {
+  for (int i = 0; i < 4; ++i)
+    f.lines.push_back(through(pose.feet[i], pose.axes[i].direction, reach,
+                              i < 2 ? palette.dyad_1 : palette.dyad_2, bold(reach)));
+}
+
+// The links as lines: the common normals of consecutive joints, between their feet.
+void add_link_lines(Figure& f, const geom::BennettPose& pose, double reach, const FigurePalette& palette) {
+  for (int i = 0; i < 4; ++i)
+    f.lines.push_back({{pose.feet[i], pose.feet[(i + 1) % 4]}, palette.link_line, thin(reach)});
+}
+
+// The generating screws S_A, S_B (S12, S13 of a synthesis) through their feet.
+void add_screws(Figure& f, const geom::TwoScrewCylindroid& c, double reach, const FigurePalette& palette) {
+  f.lines.push_back(through(c.foot_a, c.screw_a.axis.direction, reach, palette.screw_a, bold(reach)));
+  f.lines.push_back(through(c.foot_b, c.screw_b.axis.direction, reach, palette.screw_b, bold(reach)));
+}
+
+void add_principal_axes(Figure& f, const geom::TwoScrewCylindroid& c, double half,
+                        const FigurePalette& palette, double radius) {
+  f.lines.push_back(through(c.centre(), c.max_axis_direction(), half, palette.axis_max, radius));
+  f.lines.push_back(through(c.centre(), c.min_axis_direction(), half, palette.axis_min, radius));
+}
+
+void add_surface(Figure& f, geom::TriangleMesh surface, const FigurePalette& palette) {
+  if (!surface.empty()) f.parts.push_back({"cylindroid", std::move(surface), palette.surface});
+}
+
+Figure seen_from_principal_frame(const std::string& name, const geom::TwoScrewCylindroid& c) {
+  Figure f;
+  f.name = name;
+  f.view = principal_view(c);
+  return f;
+}
+
+}  // namespace
+
+View principal_view(const geom::TwoScrewCylindroid& c, double elevation_deg) {
+  return cylindroid_view(c.nodal_direction(), c.max_axis_direction(), c.min_axis_direction(),
+                         elevation_deg);
+}
+
+std::vector<Polyline> coupler_screw_axes(const geom::BennettLinkage& linkage,
+                                         const geom::TwoScrewCylindroid& c, double reach,
+                                         int count, const Vec3& color, double radius) {
+  const geom::RigidTransform from = linkage.at(linkage.reference_angle).coupler.inverse();
+  std::vector<Polyline> out;
+  for (int k = 0; k < count; ++k) {
+    const double theta = linkage.reference_angle + 2.0 * M_PI * (k + 0.5) / count;
+    const auto s = geom::FiniteScrew::from_transform(linkage.at(theta).coupler * from);
+    if (s.kind != geom::ScrewKind::screw) continue;
+    out.push_back(through(s.axis_line().project(c.centre()), s.axis, reach, color, radius));
+  }
+  return out;
+}
+
+Figure constraint_manifold_figure(const geom::BennettLinkage& linkage,
+                                  const geom::TwoScrewCylindroid& c, geom::TriangleMesh surface,
+                                  double reach, int generators, const FigurePalette& palette) {
+  Figure f = seen_from_principal_frame("perez-gracia-fig2.6", c);
+  add_surface(f, std::move(surface), palette);
+  f.lines = coupler_screw_axes(linkage, c, reach, generators, palette.generator, thin(reach));
+  f.lines.push_back(nodal_segment(c, reach, palette.nodal_line));
+  return f;
+}
+
+Figure two_screw_cylindroid_figure(const geom::TwoScrewCylindroid& c, geom::TriangleMesh surface,
+                                   double reach, const FigurePalette& palette) {
+  Figure f = seen_from_principal_frame("perez-gracia-fig3.1", c);
+  add_surface(f, std::move(surface), palette);
+  add_screws(f, c, reach, palette);
+  f.lines.push_back(nodal_segment(c, reach, palette.nodal_line, {c.foot_a, c.foot_b}));
+  return f;
+}
+
+Figure principal_axes_figure(const geom::TwoScrewCylindroid& c, geom::TriangleMesh surface,
+                             double reach, const FigurePalette& palette) {
+  Figure f = seen_from_principal_frame("perez-gracia-fig3.2", c);
+  f.view = principal_view(c, 30.0);  // a little higher: the right angle between the axes reads
+  add_surface(f, std::move(surface), palette);
+  add_principal_axes(f, c, 1.1 * reach, palette, bold(reach));
+  f.lines.push_back(nodal_segment(c, reach, palette.nodal_line));
+  return f;
+}
+
+Figure tetrahedron_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
+                          geom::TriangleMesh tetrahedron, double reach, const FigurePalette& palette) {
+  Figure f = seen_from_principal_frame("perez-gracia-fig4.5", c);
+  if (!tetrahedron.empty()) f.parts.push_back({"tetrahedron", std::move(tetrahedron), Vec3(0.55, 0.70, 0.45)});
+  add_joint_axes(f, pose, reach, palette);
+  add_link_lines(f, pose, reach, palette);
+  for (int i = 0; i < 2; ++i)
+    f.lines.push_back({{pose.feet[i], pose.feet[i + 2]}, palette.link_line, thin(reach)});
+  return f;
+}
+
+Figure joint_axes_and_screws_figure(const geom::BennettPose& pose,
+                                    const geom::TwoScrewCylindroid& c, double reach,
+                                    const FigurePalette& palette) {
+  Figure f = seen_from_principal_frame("perez-gracia-fig6.1", c);
+  add_joint_axes(f, pose, reach, palette);
+  add_screws(f, c, reach, palette);
+  add_principal_axes(f, c, 0.5 * reach, palette, thin(reach));
+  f.lines.push_back(through(c.centre(), c.nodal_direction(), 0.5 * reach, palette.nodal_line, thin(reach)));
+  return f;
+}
+
+Figure bennett_linkage_figure(const geom::BennettPose& pose, std::vector<geom::Part> links,
+                              const geom::TwoScrewCylindroid& c, double reach,
+                              const FigurePalette& palette) {
+  Figure f = seen_from_principal_frame("perez-gracia-fig6.2", c);
+  f.parts = std::move(links);
+  add_joint_axes(f, pose, reach, palette);
+  add_link_lines(f, pose, reach, palette);
+  return f;
+}
+
+Figure linkage_cylindroid_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
+                                 geom::TriangleMesh surface, std::vector<geom::Part> links,
+                                 double reach, const FigurePalette& palette) {
+  Figure f = seen_from_principal_frame(links.empty() ? "perez-gracia-fig6.3" : "perez-gracia-fig6.5", c);
+  f.parts = std::move(links);
+  add_surface(f, std::move(surface), palette);
+  add_joint_axes(f, pose, reach, palette);
+  add_screws(f, c, reach, palette);
+  return f;
+}
+
+}  // namespace screwmesh::raytrace

@@ -29,19 +29,10 @@ double cpu_seconds() {
 
 // A ruled surface like a cylindroid (z = b sin 2θ on the generators through the z axis).
 geom::TriangleMesh ruled_surface(double r, double b, int nr, int nt) {
-  geom::TriangleMesh m;
-  for (int j = 0; j <= nt; ++j)
-    for (int i = 0; i <= nr; ++i) {
-      const double th = M_PI * j / nt, s = -r + 2 * r * i / nr;
-      m.vertices.emplace_back(s * std::cos(th), s * std::sin(th), b * std::sin(2 * th));
-    }
-  const auto id = [&](int i, int j) { return std::uint32_t(j * (nr + 1) + i); };
-  for (int j = 0; j < nt; ++j)
-    for (int i = 0; i < nr; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
+  return test::grid_mesh(nt, nr, [&](int j, int i) {
+    const double th = M_PI * j / nt, s = -r + 2 * r * i / nr;
+    return Vec3(s * std::cos(th), s * std::sin(th), b * std::sin(2 * th));
+  });
 }
 
 // About 230k triangles and a few tubes: a cylindroid figure with solids beside it.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "screwmesh/raytrace/paper_figures.h"
+#include "simple_meshes.h"
 
 namespace {
 
@@ -11,18 +12,9 @@ using geom::Vec3;
 
 // A plain grid mesh of FSC(α, t) (what the mesh module would hand over, without its checks).
 geom::TriangleMesh fsc_grid(const geom::FiniteScrewCylindroid& c, const FscRanges& r, int na, int nt) {
-  geom::TriangleMesh m;
-  for (int i = 0; i <= na; ++i)
-    for (int j = 0; j <= nt; ++j)
-      m.vertices.push_back(c.surface_point(r.alpha0 + (r.alpha1 - r.alpha0) * i / na,
-                                           r.t0 + (r.t1 - r.t0) * j / nt));
-  const auto id = [&](int i, int j) { return std::uint32_t(i * (nt + 1) + j); };
-  for (int i = 0; i < na; ++i)
-    for (int j = 0; j < nt; ++j) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
+  return test::grid_mesh(na, nt, [&](int i, int j) {
+    return c.surface_point(r.alpha0 + (r.alpha1 - r.alpha0) * i / na, r.t0 + (r.t1 - r.t0) * j / nt);
+  });
 }
 
 TEST(PaperFigures, RamahiTokadExample1HasThePrintedParameters) {

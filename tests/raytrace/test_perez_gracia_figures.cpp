@@ -12,6 +12,7 @@
 #include "screwmesh/geom/rr_synthesis.h"
 #include "screwmesh/raytrace/perez_gracia_figures.h"
 #include "screwmesh/raytrace/png.h"
+#include "simple_meshes.h"
 
 namespace {
 
@@ -32,23 +33,12 @@ struct TsaiRoth {
   const geom::TwoScrewCylindroid& c = syn.cylindroid;
   double reach = 1.2 * std::max(linkage.a, linkage.b);
 
-  // A plain grid of the canonical cylindroid z = A sin 2θ over t ∈ [−reach, reach] (what the mesh
-  // module would hand over, without its checks).
+  // A grid of the canonical cylindroid z = A sin 2θ over t ∈ [−reach, reach].
   geom::TriangleMesh surface(int nt = 90, int nr = 20) const {
-    geom::TriangleMesh m;
-    for (int i = 0; i <= nt; ++i)
-      for (int j = 0; j <= nr; ++j) {
-        const double th = M_PI * i / nt - 0.5 * M_PI, t = reach * (2.0 * j / nr - 1.0);
-        m.vertices.push_back(c.principal_frame.apply_point(
-            Vec3(t * std::cos(th), t * std::sin(th), c.amplitude * std::sin(2 * th))));
-      }
-    const auto id = [&](int i, int j) { return std::uint32_t(i * (nr + 1) + j); };
-    for (int i = 0; i < nt; ++i)
-      for (int j = 0; j < nr; ++j) {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-      }
-    return m;
+    return test::grid_mesh(nt, nr, [&](int i, int j) {
+      const double th = M_PI * i / nt - 0.5 * M_PI, t = reach * (2.0 * j / nr - 1.0);
+      return c.principal_frame.apply_point(Vec3(t * std::cos(th), t * std::sin(th), c.amplitude * std::sin(2 * th)));
+    });
   }
 };
 

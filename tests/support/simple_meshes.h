@@ -1,6 +1,6 @@
 #pragma once
-// Small closed meshes for the renderer's tests: an axis-aligned box and a UV sphere, both
-// counter-clockwise seen from outside.
+// Small meshes for the renderer's tests and benchmark: an axis-aligned box and a UV sphere, both
+// counter-clockwise seen from outside, and an open grid over a parametrised surface.
 #include <cmath>
 
 #include "screwmesh/geom/triangle_mesh.h"
@@ -42,6 +42,22 @@ inline geom::TriangleMesh sphere_mesh(const geom::Vec3& c, double r, int rings =
     }
     m.triangles.push_back({ring(rings - 1, j), south, ring(rings - 1, j + 1)});
   }
+  return m;
+}
+
+// The (nu + 1) × (nv + 1) grid of point(i, j), i ∈ [0, nu], j ∈ [0, nv], two triangles a cell:
+// a plain open mesh of a parametrised surface (what the mesh module would hand over, unchecked).
+template <class Point>
+geom::TriangleMesh grid_mesh(int nu, int nv, Point point) {
+  geom::TriangleMesh m;
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j) m.vertices.push_back(point(i, j));
+  const auto id = [&](int i, int j) { return std::uint32_t(i * (nv + 1) + j); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
   return m;
 }
 

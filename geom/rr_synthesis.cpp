@@ -165,10 +165,13 @@ RRSynthesis solve(const Task& task) {
       DyadReach& x = dy.reach[i];
       x.theta = std::remainder(polished[k].theta[i - 1], 2.0 * M_PI);
       x.phi = std::remainder(polished[k].phi[i - 1], 2.0 * M_PI);
-      const Mat4 diff = dy.world.displacement(x.theta, x.phi).matrix() - d1i[i].matrix();
-      x.residual = diff.topRows<3>().cwiseAbs().maxCoeff();
+      const RigidTransform m = dy.world.displacement(x.theta, x.phi);
+      const double rotation = (m.rotation - d1i[i].rotation).cwiseAbs().maxCoeff();
+      const double translation = (m.translation - d1i[i].translation).cwiseAbs().maxCoeff();
+      x.residual = std::max(rotation, translation);
       out.max_residual = std::max(out.max_residual, x.residual);
-      out.relative_residual = std::max(out.relative_residual, reach_error(dy.world, x.theta, x.phi, d1i[i], out.scale));
+      // reach_error's measure, from the same product
+      out.relative_residual = std::max(out.relative_residual, std::max(rotation, translation / out.scale));
     }
   }
   return out;

@@ -39,10 +39,11 @@ std::vector<ReadObject> read_with_lib3mf(const std::filesystem::path& path, DWOR
   std::vector<ReadObject> objects;
   BOOL more = false;
   while (lib3mf_builditemiterator_movenext(items.p, &more) == LIB3MF_OK && more) {
-    Handle item, property, materials;
-    PLib3MFModelObjectResource* object = nullptr;  // owned by the model
+    Handle item, property, materials, object_handle;
+    PLib3MFModelObjectResource* object = nullptr;  // a new reference: released with the handle
     EXPECT_EQ(lib3mf_builditemiterator_getcurrent(items.p, &item.p), LIB3MF_OK);
     EXPECT_EQ(lib3mf_builditem_getobjectresource(item.p, &object), LIB3MF_OK);
+    object_handle.p = object;
     ReadObject r;
     char name[256] = {};
     ULONG needed = 0;

@@ -58,23 +58,43 @@ void BM_ExportStlBinary(benchmark::State& state) {
 }
 BENCHMARK(BM_ExportStlBinary)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
 
+// The floor: the body's records, header and count written with fwrite to `path`.
+void write_plain(const std::filesystem::path& path, const std::vector<char>& body, std::uint32_t facets) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  char header[80] = {};
+  std::fwrite(header, 1, 80, f);
+  std::fwrite(&facets, 4, 1, f);
+  std::fwrite(body.data(), 1, body.size(), f);
+  std::fclose(f);
+}
+
 void BM_ExportStlPlainFwrite(benchmark::State& state) {
   const Part part = bench_part(int(state.range(0)), 200);
   const std::vector<char> body = stl_records(part);
   const auto path = bench_dir() / "screwmesh-bench-fwrite.stl";
-  for (auto _ : state) {
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    char header[80] = {};
-    const auto n = std::uint32_t(part.mesh.triangle_count());
-    std::fwrite(header, 1, 80, f);
-    std::fwrite(&n, 4, 1, f);
-    std::fwrite(body.data(), 1, body.size(), f);
-    std::fclose(f);
-  }
+  for (auto _ : state) write_plain(path, body, std::uint32_t(part.mesh.triangle_count()));
   state.SetItemsProcessed(state.iterations() * std::int64_t(part.mesh.triangle_count()));
   state.SetBytesProcessed(state.iterations() * std::int64_t(84 + body.size()));
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_ExportStlPlainFwrite)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
+
+// The floor of an atomic write: the same fwrite to a temporary name, then rename over the file,
+// as write_mesh does. The difference from PlainFwrite is what the file system charges for
+// replacing a file by rename; the difference from ExportStlBinary is the writer's own work.
+void BM_ExportStlPlainFwriteRenamed(benchmark::State& state) {
+  const Part part = bench_part(int(state.range(0)), 200);
+  const std::vector<char> body = stl_records(part);
+  const auto path = bench_dir() / "screwmesh-bench-renamed.stl";
+  const auto temporary = bench_dir() / ".screwmesh-bench-renamed.stl.tmp";
+  for (auto _ : state) {
+    write_plain(temporary, body, std::uint32_t(part.mesh.triangle_count()));
+    std::filesystem::rename(temporary, path);
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(part.mesh.triangle_count()));
+  state.SetBytesProcessed(state.iterations() * std::int64_t(84 + body.size()));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_ExportStlPlainFwriteRenamed)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,5 +1,5 @@
 #pragma once
-// Private to screwmesh_export: a position as a file stores it (32-bit float), in double.
+// Private to screwmesh_export: a position as a file stores it (32-bit float).
 //
 // Why the barrier: GCC 12.2 at -O2 drops the double→float→double pair when its SLP vectoriser
 // packs two such conversions (x and y of a vector), so `double(float(x))` returns x unrounded; a
@@ -8,13 +8,17 @@
 
 namespace screwmesh::io {
 
-inline double stored_as_float(double x) {
+// x rounded to float, as a float that must exist: no folding of the rounding away.
+inline float stored_float(double x) {
   float f = float(x);
 #if defined(__GNUC__)
-  __asm__("" : "+g"(f));  // the value must exist as a float: no folding of the rounding away
+  __asm__("" : "+g"(f));
 #endif
   return f;
 }
+
+// x rounded to float, held in double.
+inline double stored_as_float(double x) { return stored_float(x); }
 
 // p · scale rounded to float per coordinate.
 inline geom::Vec3 stored_as_float(const geom::Vec3& p, double scale = 1.0) {

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "stored_triangle.h"
+#include "stored_mesh.h"
 
 namespace screwmesh::io {
 
@@ -12,10 +12,9 @@ bool has_nothing_to_remove(const geom::TriangleMesh& mesh, std::string_view part
   // A bit per vertex, not a copy: copying a large mesh cost more than writing its STL (bench_export).
   std::vector<bool> used(mesh.vertices.size(), false);
   bool clean = true;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (!stored_triangle(mesh, t, part_name)) clean = false;
-    for (std::uint32_t i : mesh.triangles[t]) used[i] = true;
-  }
+  for_each_stored_batch(StoredMesh(mesh, part_name), [&](const StoredBatch& b) { clean = clean && b.dropped == 0; });
+  for (const auto& tri : mesh.triangles)
+    for (std::uint32_t i : tri) used[i] = true;
   return clean && std::find(used.begin(), used.end(), false) == used.end();
 }
 
@@ -26,19 +25,21 @@ geom::TriangleMesh remove_degenerate_triangles(const geom::TriangleMesh& mesh,
   geom::TriangleMesh out;
   out.triangles.reserve(mesh.triangles.size());
   out.vertices.reserve(mesh.vertices.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (!stored_triangle(mesh, t, part_name)) continue;
-    std::array<std::uint32_t, 3> kept{};
-    for (int k = 0; k < 3; ++k) {
-      std::uint32_t& slot = new_index[mesh.triangles[t][k]];
-      if (slot == unused) {
-        slot = std::uint32_t(out.vertices.size());
-        out.vertices.push_back(mesh.vertices[mesh.triangles[t][k]]);
+  for_each_stored_batch(StoredMesh(mesh, part_name), [&](const StoredBatch& b) {
+    for (std::size_t k = 0; k < b.size; ++k) {
+      const auto& tri = mesh.triangles[b.triangle[k]];
+      std::array<std::uint32_t, 3> kept{};
+      for (int c = 0; c < 3; ++c) {
+        std::uint32_t& slot = new_index[tri[c]];
+        if (slot == unused) {
+          slot = std::uint32_t(out.vertices.size());
+          out.vertices.push_back(mesh.vertices[tri[c]]);
+        }
+        kept[c] = slot;
       }
-      kept[k] = slot;
+      out.triangles.push_back(kept);
     }
-    out.triangles.push_back(kept);
-  }
+  });
   return out;
 }
 

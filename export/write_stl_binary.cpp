@@ -1,8 +1,10 @@
 #include "write_stl_binary.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -12,7 +14,7 @@
 #include <vector>
 
 #include "screwmesh/export/export_error.h"
-#include "stored_triangle.h"
+#include "stored_mesh.h"
 
 namespace screwmesh::io {
 namespace {
@@ -22,6 +24,7 @@ static_assert(sizeof(float) == 4);
 
 constexpr std::size_t kRecord = 50;        // 12 floats + a 2-byte attribute word
 constexpr std::size_t kChunkFacets = 20000;  // 1 MB a write: fewer, larger writes cost the kernel less
+static_assert(kChunkFacets >= StoredBatch::kCapacity);
 
 using File = std::unique_ptr<std::FILE, decltype(&std::fclose)>;
 
@@ -37,14 +40,23 @@ std::array<char, 80> header() {
   return h;
 }
 
-// The record of facet s at `out`: unit normal, corners, attribute 0.
-void put_facet(const StoredTriangle& s, char* out) {
-  const geom::Vec3 n = s.area_normal.normalized();
-  const geom::Vec3 *a = &s.corner[0], *b = &s.corner[1], *c = &s.corner[2];
-  const float f[12] = {float(n.x()),  float(n.y()),  float(n.z()),  float(a->x()), float(a->y()), float(a->z()),
-                       float(b->x()), float(b->y()), float(b->z()), float(c->x()), float(c->y()), float(c->z())};
-  std::memcpy(out, f, sizeof f);
-  std::memset(out + sizeof f, 0, 2);
+// The records of a batch at `out`: unit normal, corners, attribute 0.
+void put_facets(const StoredBatch& b, char* out) {
+  float ux[StoredBatch::kCapacity], uy[StoredBatch::kCapacity], uz[StoredBatch::kCapacity];
+  for (std::size_t k = 0; k < b.size; ++k) {  // vectorised (the build lets sqrt skip errno here)
+    // One division, not three: the rounding to float hides the product's last-bit error.
+    const double inv = 1.0 / std::sqrt(b.nx[k] * b.nx[k] + b.ny[k] * b.ny[k] + b.nz[k] * b.nz[k]);
+    ux[k] = float(b.nx[k] * inv);
+    uy[k] = float(b.ny[k] * inv);
+    uz[k] = float(b.nz[k] * inv);
+  }
+  for (std::size_t k = 0; k < b.size; ++k) {
+    char* record = out + kRecord * k;
+    const float normal[3] = {ux[k], uy[k], uz[k]};
+    std::memcpy(record, normal, 12);
+    for (int c = 0; c < 3; ++c) std::memcpy(record + 12 * (c + 1), b.corner[c][k]->data(), 12);
+    std::memset(record + 48, 0, 2);
+  }
 }
 
 // The chunk buffer, kept per thread: fresh memory of this size costs a page fault per 4 KB on
@@ -78,13 +90,12 @@ std::size_t write_stl_binary(std::span<const geom::Part> parts, const std::files
   };
   for (const geom::Part& part : parts) {
     const std::size_t before = facets;
-    for (std::size_t t = 0; t < part.mesh.triangles.size(); ++t) {
-      const auto s = stored_triangle(part.mesh, t, part.name);
-      if (!s) continue;
-      put_facet(*s, chunk.data() + kRecord * in_chunk);
-      ++facets;
-      if (++in_chunk == kChunkFacets) flush();
-    }
+    for_each_stored_batch(StoredMesh(part.mesh, part.name), [&](const StoredBatch& batch) {
+      if (in_chunk + batch.size > kChunkFacets) flush();
+      put_facets(batch, chunk.data() + kRecord * in_chunk);
+      in_chunk += batch.size;
+      facets += batch.size;
+    });
     if (facets == before) throw ExportError("part '" + part.name + "': no triangle to write");
   }
   flush();

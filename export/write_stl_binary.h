@@ -15,7 +15,7 @@ namespace screwmesh::io {
 
 // Writes the union of parts (names already checked) to `file` as one binary STL, lengths in
 // millimetres, little-endian: per facet the normal of its corners as stored, the corners (float),
-// attribute 0. Each triangle is judged as it is written (stored_triangle): one repeating an index
+// attribute 0. Each triangle is judged as it is written (StoredMesh): one repeating an index
 // is dropped, one no file can hold throws ExportError, as does a part left without a facet, more
 // than 2^32 − 1 facets, or an I/O failure; the caller removes `file` then (AtomicOutput).
 // Messages name `shown`, the final path. Returns the number of facets written.

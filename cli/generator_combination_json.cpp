@@ -42,8 +42,7 @@ json combine_generators_json(const geom::FiniteScrewCylindroid& f, const json& c
   try {
     g = geom::combine_generators(f, alpha[0], mu[0], alpha[1], mu[1], r4);
   } catch (const geom::InputError& e) {
-    const std::string why = std::string(e.what()).substr(e.field_path.empty() ? 0 : e.field_path.size() + 2);
-    throw geom::InputError(child_path(p, e.field_path.empty() ? "mu" : e.field_path), why);
+    throw rerooted(e, p, "mu");
   }
   return {{"alphas_deg", {alpha[0] * kDeg, alpha[1] * kDeg}},
           {"slope", g.slope},

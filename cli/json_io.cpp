@@ -21,6 +21,10 @@ std::string index_path(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
+InputError rerooted(const InputError& e, const std::string& parent, const std::string& unnamed) {
+  return InputError(child_path(parent, e.field_path.empty() ? unnamed : e.field_path), e.reason);
+}
+
 json parse_json(const std::string& text, const std::string& source) {
   try {
     return json::parse(text);

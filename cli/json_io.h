@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "screwmesh/geom/finite_screw.h"
+#include "screwmesh/geom/input_error.h"
 #include "screwmesh/geom/screw.h"
 
 namespace screwmesh::cli {
@@ -20,6 +21,11 @@ inline constexpr double kUnitTolerance = 1e-5;
 // "a.b", "a[2]": JSON paths for messages.
 std::string child_path(const std::string& path, const std::string& key);
 std::string index_path(const std::string& path, std::size_t i);
+
+// e re-rooted under `parent`, for an error thrown by code that reads a sub-object: its field
+// ("mu") becomes child_path(parent, field) ("combine.mu"); one that names no field gets
+// child_path(parent, unnamed). The reason is kept.
+geom::InputError rerooted(const geom::InputError& e, const std::string& parent, const std::string& unnamed);
 
 // Parses text as JSON; a syntax error names source and byte offset.
 json parse_json(const std::string& text, const std::string& source);

@@ -70,8 +70,7 @@ auto under_task(const RunSpec& spec, F read) {
   try {
     return read();
   } catch (const geom::InputError& e) {
-    const std::string why = std::string(e.what()).substr(e.field_path.empty() ? 0 : e.field_path.size() + 2);
-    throw geom::InputError("task." + (e.field_path.empty() ? spec.task_kind : e.field_path), why);
+    throw rerooted(e, "task", spec.task_kind);
   }
 }
 

@@ -1,22 +1,15 @@
 #include "run_progress.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cstdio>
+#include <string>
 
 namespace screwmesh::cli {
 
 RunProgress::RunProgress(std::size_t jobs, bool enabled)
-    : done_(jobs), enabled_(enabled && ::isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()),
-      last_(start_) {
+    : done_(jobs), bar_("run", enabled, [this] {
+        return raytrace::Progress{fraction(), std::to_string(finished()) + "/" + std::to_string(done_.size()) + " jobs"};
+      }) {
   for (auto& d : done_) d.store(0.0);
-}
-
-RunProgress::~RunProgress() {
-  if (!drawn_) return;
-  draw();
-  std::fputc('\n', stderr);
 }
 
 double RunProgress::fraction() const {
@@ -32,27 +25,7 @@ std::size_t RunProgress::finished() const {
 
 void RunProgress::report(std::size_t job, double fraction) {
   if (job < done_.size()) done_[job].store(std::clamp(fraction, 0.0, 1.0));
-  if (!enabled_) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (now - start_ < std::chrono::seconds(1)) return;
-  std::unique_lock lock(mutex_, std::try_to_lock);
-  if (!lock || (drawn_ && now - last_ < std::chrono::milliseconds(100))) return;
-  last_ = now;
-  draw();
-}
-
-void RunProgress::draw() {
-  constexpr int kWidth = 40;
-  const double f = fraction();
-  const int filled = int(f * kWidth + 0.5);
-  char bar[kWidth + 1];
-  for (int i = 0; i < kWidth; ++i) bar[i] = i < filled ? '#' : '.';
-  bar[kWidth] = 0;
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "\rscrewmesh: run [%s] %3d%%  %zu/%zu jobs  %5.1f s", bar, int(100 * f + 0.5), finished(),
-               done_.size(), s);
-  std::fflush(stderr);
-  drawn_ = true;
+  bar_.tick();
 }
 
 }  // namespace screwmesh::cli

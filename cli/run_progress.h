@@ -1,12 +1,12 @@
 #pragma once
-// RunProgress: one progress bar on stderr for `screwmesh run` and its batches — drawn only when
-// stderr is a terminal and the run has taken more than a second, so that scripts and quick runs
-// stay quiet (issue 8). Jobs report the fraction of their own steps done; the bar shows the mean.
+// RunProgress: the progress bar (raytrace::ProgressBar) of `screwmesh run` and its batches
+// (issue 8). Jobs report the fraction of their own steps done; the bar shows the mean and the
+// count of finished jobs.
 #include <atomic>
-#include <chrono>
 #include <cstddef>
-#include <mutex>
 #include <vector>
+
+#include "screwmesh/raytrace/progress_bar.h"
 
 namespace screwmesh::cli {
 
@@ -14,9 +14,6 @@ class RunProgress {
  public:
   // `jobs` jobs; `enabled` false (or stderr not a terminal) keeps it silent.
   RunProgress(std::size_t jobs, bool enabled);
-  ~RunProgress();
-  RunProgress(const RunProgress&) = delete;
-  RunProgress& operator=(const RunProgress&) = delete;
 
   // Job `job` has done `fraction` (0…1) of its steps; any thread.
   void report(std::size_t job, double fraction);
@@ -26,13 +23,8 @@ class RunProgress {
   std::size_t finished() const;
 
  private:
-  void draw();
-
   std::vector<std::atomic<double>> done_;
-  bool enabled_;
-  bool drawn_ = false;
-  std::chrono::steady_clock::time_point start_, last_;
-  std::mutex mutex_;
+  raytrace::ProgressBar bar_;  // after done_: its last line, drawn when it goes, reads done_
 };
 
 }  // namespace screwmesh::cli

@@ -15,9 +15,9 @@
 
 #include "edges.h"
 #include "integrator.h"
-#include "progress.h"
 #include "ray_log.h"
 #include "screwmesh/geom/input_error.h"
+#include "screwmesh/raytrace/progress_bar.h"
 
 namespace screwmesh::raytrace {
 
@@ -89,7 +89,9 @@ Image render(const Scene& scene, const Camera& camera, const RenderOptions& opti
 
   Image image(width, height, transparent);
   const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
-  ProgressBar progress(std::size_t(tiles_x) * std::size_t(tiles_y), options.progress);
+  const int tiles = tiles_x * tiles_y;
+  std::atomic<int> tiles_done{0};
+  ProgressBar progress("rendering", options.progress, [&] { return Progress{double(tiles_done) / tiles, ""}; });
   std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0}, occlusion_rays{0};
 
   const auto render_tile = [&](int tile) {
@@ -140,12 +142,13 @@ Image render(const Scene& scene, const Camera& camera, const RenderOptions& opti
       std::lock_guard lock(options.ray_log->mutex);
       options.ray_log->tiles.push_back(std::move(log));
     }
-    progress.advance();
+    ++tiles_done;
+    progress.tick();
   };
 
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1),
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1),
                       [&](const tbb::blocked_range<int>& r) {
                         for (int t = r.begin(); t < r.end(); ++t) render_tile(t);
                       });

@@ -112,10 +112,8 @@ TEST(CliCheck, UnreadableFileExitsTwoWithoutAReport) {
   std::ofstream(dir.path / "junk.stl") << "this is not a mesh";
   for (const char* bad : {"missing.stl", "junk.stl"}) {
     const auto r = run_cli("check " + (dir.path / "good.stl").string() + " " + (dir.path / bad).string());
-    EXPECT_EQ(r.exit_code, 2) << bad;
-    EXPECT_TRUE(r.out.empty()) << bad;
-    EXPECT_EQ(r.err.rfind("screwmesh: error: ", 0), 0u) << r.err;
-    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    SCOPED_TRACE(bad);
+    expect_input_error(r, bad);
   }
 }
 

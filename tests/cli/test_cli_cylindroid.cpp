@@ -84,11 +84,7 @@ class CliCylindroidBad : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(CliCylindroidBad, ExitsTwoNamingTheField) {
   const auto r = run_cli("cylindroid -", GetParam().input);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err.rfind("screwmesh: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(GetParam().expect), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  expect_input_error(r, GetParam().expect);
 }
 
 #define SCREW(d, p, h) "{\"direction\": " d ", \"point\": " p ", \"pitch\": " h "}"

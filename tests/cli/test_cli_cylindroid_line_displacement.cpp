@@ -170,11 +170,7 @@ class CliCylindroidLineDisplacementBad : public ::testing::TestWithParam<BadCase
 
 TEST_P(CliCylindroidLineDisplacementBad, ExitsTwoNamingTheField) {
   const auto r = run_cli("cylindroid -", GetParam().input);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err.rfind("screwmesh: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(GetParam().expect), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  expect_input_error(r, GetParam().expect);
 }
 
 #define LD(G1, V1, G2, V2) R"({"line_displacement": {"g1": )" G1 R"(, "v1": )" V1 R"(, "g2": )" G2 R"(, "v2": )" V2 "}"

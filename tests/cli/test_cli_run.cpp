@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli_runner.h"
+#include "scratch_dir.h"
 
 namespace screwmesh::test {
 namespace {
@@ -14,15 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class CliRun : public ::testing::Test {
+class CliRun : public ScratchDir {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("screwmesh-run-" + std::to_string(::getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;
     return dir / name;
@@ -34,7 +28,6 @@ class CliRun : public ::testing::Test {
     for (const auto& e : fs::recursive_directory_iterator(p)) v.push_back(fs::relative(e.path(), p).string());
     return v;
   }
-  fs::path dir;
 };
 
 const char* kScrewsTask = R"({"formats": ["stl"], "solids": ["tetrahedron", "links"], "task": {"relative_screws": [

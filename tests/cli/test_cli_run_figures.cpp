@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "cli_runner.h"
+#include "scratch_dir.h"
 
 namespace screwmesh::test {
 namespace {
@@ -13,15 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-class CliRunFigures : public ::testing::Test {
+class CliRunFigures : public ScratchDir {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("screwmesh-run-fig-" + std::to_string(::getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
   // Tsai and Roth's task with only the tetrahedron solid (fast) and the given figures.
   CliResult run(const std::string& figures) {
     std::ofstream(dir / "s.json") << R"({"formats": ["stl"], "solids": ["tetrahedron"], "task": {"relative_screws": [
@@ -30,7 +24,6 @@ class CliRunFigures : public ::testing::Test {
       "figures": )" << figures << "}";
     return run_cli("run " + (dir / "s.json").string() + " --out " + (dir / "out").string());
   }
-  fs::path dir;
 };
 
 TEST_F(CliRunFigures, PresetStillAndSequenceAppearInTheManifestAndOnDisk) {

@@ -1,5 +1,6 @@
 #pragma once
 // Runs the built screwmesh executable with a JSON input and captures exit code, stdout and stderr.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 namespace screwmesh::test {
 
@@ -37,6 +40,16 @@ inline CliResult run_cli(const std::string& args, const std::string& stdin_text 
   CliResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   std::filesystem::remove_all(dir);
   return r;
+}
+
+// Expects r to be the contract's refusal of bad input: exit code 2, nothing on stdout, and one
+// line on stderr, "screwmesh: error: …", that contains `names` (the field and its reason).
+inline void expect_input_error(const CliResult& r, const std::string& names) {
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind("screwmesh: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(names), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 }  // namespace screwmesh::test

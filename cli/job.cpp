@@ -66,20 +66,23 @@ json export_stage(const RunSpec& spec, const Model& model, const fs::path& root)
   return rows;
 }
 
-// The scene a preset shows: one the geometry stage made, or "parts" (every solid).
-raytrace::Figure scene_for(const FigureSpec& f, const Model& model, const std::string& field) {
-  if (const auto it = model.scenes.find(f.preset); it != model.scenes.end()) return it->second;
-  if (f.preset == "parts") {
-    raytrace::Figure fig;
-    fig.parts = model.parts;
-    fig.parts.insert(fig.parts.end(), model.assembly.begin(), model.assembly.end());
-    return fig;
-  }
+// Refuses a preset the model has neither as a scene nor as a motion, listing those it has.
+[[noreturn]] void refuse_preset(const FigureSpec& f, const Model& model, const std::string& field) {
   std::string known = "parts";
   for (const auto& [name, scene] : model.scenes) known += ", " + name;
   for (const auto& [name, motion] : model.motions)
     if (!model.scenes.count(name)) known += ", " + name;
   throw geom::InputError(field + ".preset", "\"" + f.preset + "\" is not one of " + known);
+}
+
+// The scene a preset shows: one the geometry stage made, or "parts" (every solid).
+raytrace::Figure scene_for(const FigureSpec& f, const Model& model, const std::string& field) {
+  if (const auto it = model.scenes.find(f.preset); it != model.scenes.end()) return it->second;
+  if (f.preset != "parts") refuse_preset(f, model, field);
+  raytrace::Figure fig;
+  fig.parts = model.parts;
+  fig.parts.insert(fig.parts.end(), model.assembly.begin(), model.assembly.end());
+  return fig;
 }
 
 // The spec's size and look on a preset's scene; its view unless the spec names one.
@@ -112,24 +115,25 @@ json figure_stage(const RunSpec& spec, const Model& model, const fs::path& root,
   const auto row = [&](const fs::path& path, const FigureSpec& f) {
     rows.push_back({{"path", fs::relative(path, root).string()}, {"width", f.width}, {"height", f.height}});
   };
+  if (!spec.figures.empty()) fs::create_directories(dir);
   for (std::size_t i = 0; i < spec.figures.size(); ++i) {
     const FigureSpec& f = spec.figures[i];
     const std::string field = index_path("figures", i);
-    const auto motion = model.motions.find(f.preset);
     const bool still = model.scenes.count(f.preset) || f.preset == "parts";
-    const int frames = f.frames > 0 ? f.frames : still ? 0 : kDefaultFrames;
-    fs::create_directories(dir);
-    if (frames == 0 || (still && motion == model.motions.end())) {
-      if (frames > 0) throw geom::InputError(field + ".frames", "preset \"" + f.preset + "\" does not move");
+    const auto motion = model.motions.find(f.preset);
+    if (still && f.frames == 0) {  // a still unless frames are asked for
       const fs::path path = dir / (f.name + ".png");
       raytrace::write_figure(styled(scene_for(f, model, field), f), path);
       row(path, f);
-      figure_done();
-      continue;
+    } else if (motion != model.motions.end()) {  // a preset that only moves is a sequence anyway
+      const int frames = f.frames > 0 ? f.frames : kDefaultFrames;
+      for (const fs::path& path : raytrace::write_sequence(sequence_frames(f, frames, motion->second), dir, f.name))
+        row(path, f);
+    } else if (still) {
+      throw geom::InputError(field + ".frames", "preset \"" + f.preset + "\" does not move");
+    } else {
+      refuse_preset(f, model, field);
     }
-    if (motion == model.motions.end()) scene_for(f, model, field);  // throws: an unknown preset
-    for (const fs::path& path : raytrace::write_sequence(sequence_frames(f, frames, motion->second), dir, f.name))
-      row(path, f);
     figure_done();
   }
   return rows;

@@ -74,7 +74,6 @@ auto under_task(const RunSpec& spec, F read) {
   }
 }
 
-
 // The figures of Perez Gracia Figs. 2.6, 3.1, 3.2, 4.5, 6.1-6.5 (and the older names of three of
 // them), and the linkage's motion. `size` is the longest link (mm).
 void add_figures(Model& m, const geom::RRSynthesis& syn, const geom::BennettLinkage& linkage,

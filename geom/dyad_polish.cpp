@@ -60,10 +60,13 @@ double error_of(const PolishedDyad& p, const std::array<RigidTransform, 2>& d, d
 
 }  // namespace
 
+double reach_gap(const RigidTransform& reached, const RigidTransform& goal, double scale) {
+  return std::max((reached.rotation - goal.rotation).cwiseAbs().maxCoeff(),
+                  (reached.translation - goal.translation).cwiseAbs().maxCoeff() / scale);
+}
+
 double reach_error(const RRDyad& dyad, double theta, double phi, const RigidTransform& d, double scale) {
-  const RigidTransform m = dyad.displacement(theta, phi);
-  return std::max((m.rotation - d.rotation).cwiseAbs().maxCoeff(),
-                  (m.translation - d.translation).cwiseAbs().maxCoeff() / scale);
+  return reach_gap(dyad.displacement(theta, phi), d, scale);
 }
 
 PolishedDyad polish_dyad(const RRDyad& start, const std::array<double, 2>& theta,

@@ -165,13 +165,10 @@ RRSynthesis solve(const Task& task) {
       DyadReach& x = dy.reach[i];
       x.theta = std::remainder(polished[k].theta[i - 1], 2.0 * M_PI);
       x.phi = std::remainder(polished[k].phi[i - 1], 2.0 * M_PI);
-      const RigidTransform m = dy.world.displacement(x.theta, x.phi);
-      const double rotation = (m.rotation - d1i[i].rotation).cwiseAbs().maxCoeff();
-      const double translation = (m.translation - d1i[i].translation).cwiseAbs().maxCoeff();
-      x.residual = std::max(rotation, translation);
+      const RigidTransform m = dy.world.displacement(x.theta, x.phi);  // once: both measures use it
+      x.residual = reach_gap(m, d1i[i], 1.0);
       out.max_residual = std::max(out.max_residual, x.residual);
-      // reach_error's measure, from the same product
-      out.relative_residual = std::max(out.relative_residual, std::max(rotation, translation / out.scale));
+      out.relative_residual = std::max(out.relative_residual, reach_gap(m, d1i[i], out.scale));
     }
   }
   return out;

@@ -60,9 +60,10 @@ geom::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& p) {
   return m;
 }
 
-// Points within r of both rod axes lie within r / sin(φ/2) of the vertex; outside the node the rods would meet at a grazing angle (needle triangles, tunnels,
-// rounding-born self-intersections), inside they are hidden and the union's only seams are the
-// transversal rod-sphere circles. 1.15 leaves room for the tessellation's facets.
+// Points within r of both rod axes lie within r / sin(φ/2) of the vertex. Outside the node the
+// rods would meet at a grazing angle (needle triangles, tunnels, rounding-born
+// self-intersections); inside they are hidden, and the union's only seams are the transversal
+// rod-sphere circles. 1.15 leaves room for the tessellation's facets.
 double tetrahedron_node_radius(const std::array<geom::Vec3, 4>& p, int i, double r, double ratio) {
   double widest_overlap = 0.0;
   for (int a = 0; a < 4; ++a)

@@ -17,8 +17,11 @@ struct PolishedDyad {
   int steps = 0;                         // Newton steps taken (accepted)
 };
 
-// The error of dyad at angles (θ, φ) against d: max |Rot_G Rot_W − D| over the rotation entries
-// and the translation entries divided by scale.
+// How far `reached` is from `goal`: the largest entry of the rotation difference and of the
+// translation difference divided by scale (a length: 1 gives the residual in input units).
+double reach_gap(const RigidTransform& reached, const RigidTransform& goal, double scale);
+
+// The error of dyad at angles (θ, φ) against d: reach_gap of its displacement Rot_G Rot_W.
 double reach_error(const RRDyad& dyad, double theta, double phi, const RigidTransform& d, double scale);
 
 // Up to max_steps Newton steps from (start, θ, φ) on the two displacements d; scale (length) balances

@@ -21,7 +21,7 @@ namespace {
 // Generators reach this many half nodal lengths either side of the nodal line (Ramahi-Tokad
 // Fig. 2: t ∈ [−6, 6] for a half length of 2.31).
 constexpr double kReach = 2.6;
-const geom::Vec3 kSurfaceColor(0.80, 0.56, 0.28);
+const geom::Vec3 kSurfaceColor = raytrace::FigurePalette{}.surface;
 const geom::Vec3 kStringColor(0.35, 0.45, 0.60);
 
 // The solids of a ruled surface about its nodal line, as the spec asks for them.

@@ -21,7 +21,8 @@ namespace screwmesh::cli {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-const geom::Vec3 kSurfaceColor(0.80, 0.56, 0.28), kTetraColor(0.55, 0.70, 0.45);
+const geom::Vec3 kSurfaceColor = raytrace::FigurePalette{}.surface;
+const geom::Vec3 kTetraColor = raytrace::FigurePalette{}.tetrahedron;
 const std::array<geom::Vec3, 4> kLinkColors = {geom::Vec3(0.75, 0.20, 0.15), geom::Vec3(0.20, 0.45, 0.75),
                                                geom::Vec3(0.85, 0.65, 0.20), geom::Vec3(0.35, 0.35, 0.38)};
 

@@ -122,7 +122,7 @@ Figure principal_axes_figure(const geom::TwoScrewCylindroid& c, geom::TriangleMe
 Figure tetrahedron_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
                           geom::TriangleMesh tetrahedron, double reach, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig4.5", c);
-  if (!tetrahedron.empty()) f.parts.push_back({"tetrahedron", std::move(tetrahedron), Vec3(0.55, 0.70, 0.45)});
+  if (!tetrahedron.empty()) f.parts.push_back({"tetrahedron", std::move(tetrahedron), palette.tetrahedron});
   add_joint_axes(f, pose, reach, palette);
   add_link_lines(f, pose, reach, palette);
   for (int i = 0; i < 2; ++i)

@@ -9,9 +9,11 @@
 
 namespace screwmesh::raytrace {
 
-// The colours of every preset (linear RGB): one per kind of thing drawn.
+// The colours of every preset (linear RGB): one per kind of thing drawn. The run's exported parts
+// take theirs from here too, so that a file and a figure show a part alike.
 struct FigurePalette {
   Vec3 surface = Vec3(0.80, 0.56, 0.28);      // cylindroids
+  Vec3 tetrahedron = Vec3(0.55, 0.70, 0.45);  // the Bennett tetrahedron
   Vec3 generator = Vec3(0.25, 0.17, 0.08);    // generators drawn on a surface
   Vec3 nodal_line = Vec3(0.05, 0.05, 0.05);
   Vec3 axis_max = Vec3(0.75, 0.08, 0.06);     // principal axis of the largest pitch

@@ -1,5 +1,7 @@
 #include "screwmesh/mesh/rod_mesh.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "screwmesh/mesh/lathe_mesh.h"
@@ -11,8 +13,16 @@ geom::TriangleMesh rod_mesh(const geom::Vec3& a, const geom::Vec3& b, double rad
   const geom::Vec3 axis = b - a;
   if (!(axis.norm() > 0.0) || !(radius > 0.0) || segments < 3 || !axis.allFinite())
     throw std::invalid_argument("rod_mesh: needs a != b, radius > 0 and at least 3 segments");
-  const double l = axis.norm();
-  return lathe_mesh(a, axis / l, {{0, 0}, {radius, 0}, {radius, l}, {0, l}}, segments, phase);
+  const double l = axis.norm(), side = 2.0 * M_PI * radius / segments;
+  // A ring every side width keeps the side faces near-square. Where a rod crosses another solid
+  // at a small angle, the corefinement cuts its faces along long, nearly parallel curves; faces as
+  // long as the rod (30-40 mm) then left needles that long and under 1 µm high, whose normals
+  // float arithmetic cannot recover (admesh "fixed" them). Short faces bound every cut piece.
+  const int spans = std::max(1, int(std::ceil(l / side)));
+  std::vector<std::array<double, 2>> profile = {{0, 0}};
+  for (int k = 0; k <= spans; ++k) profile.push_back({radius, l * k / spans});
+  profile.push_back({0, l});
+  return lathe_mesh(a, axis / l, profile, segments, phase);
 }
 
 }  // namespace screwmesh::mesh

@@ -1,4 +1,7 @@
 // Rods, spheres and boxes: valid solids whose volumes match the analytic ones within the chordal error.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "mesh_fixtures.h"
@@ -36,11 +39,18 @@ TEST(RodMesh, RandomRodsAreValidWithPrismAndCylinderVolumes) {
     const Vec3 a = rnd.vec(100), b = a + rnd.unit() * rnd.uniform(0.5, 80);
     const double r = rnd.uniform(0.2, 10), e = r * rnd.uniform(1e-4, 0.05);
     const int n = circle_segments(r, e);
-    const MeshValidity v = check_mesh(rod_mesh(a, b, r, n, rnd.uniform(0, 6)));
+    const geom::TriangleMesh rod = rod_mesh(a, b, r, n, rnd.uniform(0, 6));
+    const MeshValidity v = check_mesh(rod);
     ASSERT_TRUE(v.valid) << i;
-    ASSERT_EQ(v.triangles, 4u * n);
+    const double L = (b - a).norm(), side = 2 * M_PI * r / n;
+    // Two fans and a ring every side width along the rod (issue 16: no face much longer than wide).
+    const auto spans = unsigned(std::max(1.0, std::ceil(L / side)));
+    ASSERT_EQ(v.triangles, 2u * n + 2u * n * spans);
+    double longest = 0;
+    for (const auto& t : rod.triangles)
+      for (int k = 0; k < 3; ++k) longest = std::max(longest, (rod.vertices[t[k]] - rod.vertices[t[(k + 1) % 3]]).norm());
+    ASSERT_LE(longest, std::max(r, std::sqrt(2.0) * side) * (1 + 1e-12));
     ASSERT_EQ(v.genus, 0);
-    const double L = (b - a).norm();
     ASSERT_NEAR(v.volume, 0.5 * n * r * r * std::sin(2 * M_PI / n) * L, 1e-11 * r * r * L);
     // The prism lies between the cylinder and the cylinder shrunk by the chordal error.
     ASSERT_LE(v.volume, M_PI * r * r * L);

@@ -5,7 +5,8 @@
 namespace screwmesh::mesh {
 
 // The rod from a to b (mm, a ≠ b) of the given radius (mm, > 0): a regular prism with `segments`
-// (≥ 3) sides inscribed in the cylinder, closed by two fans. phase (radians) turns the ring about
+// (≥ 3) sides inscribed in the cylinder, with a ring of vertices at least every side width
+// (2π r / segments) along it so that no face is much longer than wide, closed by two fans. phase (radians) turns the ring about
 // the axis, from the reference direction any_perpendicular(b − a).
 // Volume: (segments/2) r² sin(2π/segments) |b − a|.
 geom::TriangleMesh rod_mesh(const geom::Vec3& a, const geom::Vec3& b, double radius, int segments,

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "screwmesh/mesh/canonical_order.h"
 #include "screwmesh/mesh/mesh_difference.h"
 #include "screwmesh/mesh/mesh_union.h"
 
@@ -43,9 +44,8 @@ void remove_slivers(SurfaceMesh& sm) {
   PMP::experimental::remove_almost_degenerate_faces(sm, std::cos(179.5 * CGAL_PI / 180.0), 1e3, 1e-6 * diagonal);
 }
 
-geom::TriangleMesh to_triangle_mesh(SurfaceMesh& sm) {
-  remove_slivers(sm);
-  sm.collect_garbage();  // corefinement leaves removed elements behind; indices become contiguous
+// sm's vertices and faces as they are (collect_garbage first).
+geom::TriangleMesh plain(const SurfaceMesh& sm) {
   geom::TriangleMesh m;
   m.vertices.reserve(sm.number_of_vertices());
   for (auto v : sm.vertices()) {
@@ -62,11 +62,26 @@ geom::TriangleMesh to_triangle_mesh(SurfaceMesh& sm) {
   return m;
 }
 
+// sm in canonical order (canonical_order.h), so that what follows it (the next corefinement,
+// the sliver collapses) sees the same input whatever order CGAL's internals left.
+void reorder(SurfaceMesh& sm) {
+  sm.collect_garbage();  // corefinement leaves removed elements behind; indices become contiguous
+  sm = to_surface_mesh(canonical_order(plain(sm)), "canonical order");
+}
+
+geom::TriangleMesh to_triangle_mesh(SurfaceMesh& sm) {
+  reorder(sm);
+  remove_slivers(sm);
+  sm.collect_garbage();
+  return canonical_order(plain(sm));
+}
+
 // a ∪ b; both are consumed (corefinement modifies its inputs).
 SurfaceMesh unite(SurfaceMesh& a, SurfaceMesh& b) {
   SurfaceMesh out;
   if (!PMP::corefine_and_compute_union(a, b, out))
     throw std::runtime_error("mesh_union: corefinement gave a non-manifold union");
+  reorder(out);
   return out;
 }
 

@@ -8,6 +8,8 @@
 #include <Model/COM/NMR_DLLInterfaces.h>
 #include <zip.h>
 
+#include "colour_channel.h"
+#include "content_uuid.h"
 #include "screwmesh/export/export_error.h"
 
 namespace screwmesh::io {
@@ -35,7 +37,16 @@ void check(LIB3MFRESULT r, PLib3MFBase* owner, const char* what) {
   throw ExportError(message);
 }
 
-BYTE channel(double c) { return BYTE(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); }
+// The bytes a part's object is made of (name, colour, float positions, indices): its UUID's content.
+std::string object_content(const geom::Part& part, const std::vector<MODELMESHVERTEX>& vertices,
+                           const std::vector<MODELMESHTRIANGLE>& triangles) {
+  std::string bytes = part.name;
+  bytes += '\0';
+  for (const std::uint8_t c : colour_channels(part.color)) bytes += char(c);
+  bytes.append(reinterpret_cast<const char*>(vertices.data()), vertices.size() * sizeof(MODELMESHVERTEX));
+  bytes.append(reinterpret_cast<const char*>(triangles.data()), triangles.size() * sizeof(MODELMESHTRIANGLE));
+  return bytes;
+}
 
 // Writes the package `zipped` (as lib3mf made it) to path with libzip, entry by entry. lib3mf 1.8
 // gives every entry a ZIP64 extra field, which the unzip inside assimp 5.2 cannot open ("Filestream
@@ -78,10 +89,13 @@ void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path) {
     zip_fclose(entry);
     if (got != zip_int64_t(data.size())) fail("3MF: short read of " + std::string(st.name));
     zip_source_t* s = zip_source_buffer(out, data.data(), data.size(), 0);
-    if (!s || zip_file_add(out, st.name, s, ZIP_FL_ENC_UTF_8) < 0) {
+    const zip_int64_t index = s ? zip_file_add(out, st.name, s, ZIP_FL_ENC_UTF_8) : -1;
+    if (index < 0) {
       if (s) zip_source_free(s);
       fail(zip_strerror(out));
     }
+    // A fixed date (1980-01-01 00:00, the first DOS date), not the time of writing: one spec, one file.
+    if (zip_file_set_dostime(out, zip_uint64_t(index), 0, (1 << 5) | 1, 0) != 0) fail(zip_strerror(out));
   }
   if (zip_close(out) != 0) {
     const std::string why = zip_strerror(out);
@@ -104,9 +118,10 @@ void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& p
   DWORD group_id = 0;
   check(lib3mf_basematerial_getresourceid(materials.p, &group_id), materials.p, "reading the material id");
 
+  std::string build_content;  // the objects' UUIDs, in order
   for (const geom::Part& part : parts) {
     DWORD material = 0;
-    const BYTE r = channel(part.color.x()), g = channel(part.color.y()), b = channel(part.color.z());
+    const auto [r, g, b] = colour_channels(part.color);
     check(lib3mf_basematerial_addmaterialutf8(materials.p, part.name.c_str(), r, g, b, &material), materials.p,
           "adding a material");
     // addmaterial leaves alpha 0 (transparent); a printed part is opaque.
@@ -123,6 +138,9 @@ void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& p
     Handle object;
     check(lib3mf_model_addmeshobject(model.p, &object.p), model.p, "adding a mesh object");
     check(lib3mf_object_setnameutf8(object.p, part.name.c_str()), object.p, "naming an object");
+    const std::string uuid = content_uuid(object_content(part, vertices, triangles));
+    check(lib3mf_object_setuuidutf8(object.p, uuid.c_str()), object.p, "setting an object's UUID");
+    build_content += uuid;
     check(lib3mf_meshobject_setgeometry(object.p, vertices.data(), DWORD(vertices.size()), triangles.data(),
                                         DWORD(triangles.size())),
           object.p, "setting the geometry");
@@ -132,7 +150,11 @@ void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& p
           "colouring an object");
     Handle item;
     check(lib3mf_model_addbuilditem(model.p, object.p, nullptr, &item.p), model.p, "adding a build item");
+    check(lib3mf_builditem_setuuidutf8(item.p, content_uuid("build item of " + uuid).c_str()), item.p,
+          "setting a build item's UUID");
   }
+  check(lib3mf_model_setbuilduuidutf8(model.p, content_uuid("build of " + build_content).c_str()), model.p,
+        "setting the build's UUID");
 
   Handle writer;
   check(lib3mf_model_querywriter(model.p, "3mf", &writer.p), model.p, "creating the writer");

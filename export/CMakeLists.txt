@@ -1,6 +1,6 @@
-# screwmesh_export: mesh files in and out. Writes STL (binary, ASCII), OBJ+MTL, PLY (binary) and
-# glTF binary through assimp, 3MF through lib3mf (assimp 5.2's 3MF writer loses names, colours and
-# precision) re-packed by libzip; reads every one of them back through assimp. No library type
+# screwmesh_export: mesh files in and out. Writes STL (binary, ASCII), PLY (binary) and glTF binary
+# itself, OBJ+MTL through assimp, 3MF through lib3mf (assimp 5.2's 3MF writer loses names, colours
+# and precision) re-packed by libzip; reads every one of them back through assimp. No library type
 # crosses the public headers.
 find_package(assimp 5.2 REQUIRED)  # not 5.2.5: Debian's config reports 5.2.4 and an exact request fails
 # lib3mf 1.8 (Debian lib3mf-dev) has no CMake config; its shared library is all we need.

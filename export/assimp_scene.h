@@ -11,14 +11,10 @@
 
 namespace screwmesh::io {
 
-enum class NormalStyle {
-  facet,   // three vertices of its own per triangle, each with the facet normal (STL)
-  crease,  // a vertex shared where the surface is smooth, split where faces meet at > 30° (angle-weighted)
-};
-
 // parts: already through remove_degenerate_triangles, names unique and non-empty.
-// units_per_mm: the file's length unit per millimetre (0.001 for glTF).
+// units_per_mm: the file's length unit per millimetre. Vertices are shared where the surface is
+// smooth and split at creases (crease_vertices.h), each with its normal.
 std::unique_ptr<aiScene> make_assimp_scene(std::span<const geom::Part> parts, const std::string& root_name,
-                                           NormalStyle normals, double units_per_mm);
+                                           double units_per_mm);
 
 }  // namespace screwmesh::io

@@ -118,7 +118,13 @@ std::vector<geom::Part> import_parts(const std::filesystem::path& path) {
   // the unit its <model> element names.
   const bool is_3mf = lower_extension(path) == ".3mf";
   const ReadContext ctx{is_3mf ? millimetres_per_3mf_unit(path) : 1.0 / file_units_per_millimetre(path), is_3mf};
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), ctx, parts);
+  // glTF is +Y up (the writer turns the model's +Z up to it on the root node): turn it back,
+  // (x, y, z) → (x, −z, y), so that a part reads back where it was made.
+  const std::string ext = lower_extension(path);
+  const aiMatrix4x4 to_model = ext == ".glb" || ext == ".gltf"
+                                   ? aiMatrix4x4(1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1)
+                                   : aiMatrix4x4();
+  collect(*scene, *scene->mRootNode, to_model, ctx, parts);
   if (parts.empty()) throw geom::InputError(where, "the file holds no triangle");
   if (parts.size() == 1 && holds_one_nameless_mesh(path)) parts.front().name = path.stem().string();
   return parts;

@@ -13,6 +13,9 @@
 #include "screwmesh/export/export_error.h"
 #include "screwmesh/export/remove_degenerate_triangles.h"
 #include "write_3mf.h"
+#include "write_glb.h"
+#include "write_ply.h"
+#include "write_stl_ascii.h"
 #include "write_stl_binary.h"
 
 namespace screwmesh::io {
@@ -33,18 +36,6 @@ class StagingIOSystem : public Assimp::DefaultIOSystem {
  private:
   AtomicOutput& out_;
 };
-
-const char* assimp_format_id(MeshFormat f) {
-  switch (f) {
-    case MeshFormat::stl_ascii: return "stl";
-    case MeshFormat::obj: return "obj";
-    case MeshFormat::ply: return "plyb";
-    case MeshFormat::glb: return "glb2";
-    case MeshFormat::stl_binary:  // write_stl_binary
-    case MeshFormat::threemf: break;  // write_3mf
-  }
-  return nullptr;
-}
 
 // Refuses a scene no file can name: no parts, a part without a name, two of one name, a
 // colour that is not finite.
@@ -76,17 +67,20 @@ std::span<const geom::Part> prepared(std::span<const geom::Part> parts, std::vec
   return ready;
 }
 
-void write_with_assimp(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
-                       AtomicOutput& out) {
-  const NormalStyle normals =
-      f == MeshFormat::stl_binary || f == MeshFormat::stl_ascii ? NormalStyle::facet : NormalStyle::crease;
-  // The root node must not share a part's name: glTF readers rename one of two equal node names.
+// The root node's name: the file's stem, unless a part has it (glTF readers rename one of two
+// equal node names).
+std::string root_name(std::span<const geom::Part> parts, const std::filesystem::path& path) {
   std::string root = path.stem().string();
   if (std::ranges::any_of(parts, [&](const geom::Part& p) { return p.name == root; })) root += "-scene";
-  const auto scene = make_assimp_scene(parts, root, normals, file_units_per_millimetre(f));
+  return root;
+}
+
+// OBJ + MTL through assimp (the only format still written by it).
+void write_obj(std::span<const geom::Part> parts, const std::filesystem::path& path, AtomicOutput& out) {
+  const auto scene = make_assimp_scene(parts, root_name(parts, path), file_units_per_millimetre(MeshFormat::obj));
   Assimp::Exporter exporter;
   exporter.SetIOHandler(new StagingIOSystem(out));  // the exporter owns and deletes it
-  if (exporter.Export(scene.get(), assimp_format_id(f), path.string()) != AI_SUCCESS)
+  if (exporter.Export(scene.get(), "obj", path.string()) != AI_SUCCESS)
     throw ExportError(path.string() + ": " +
                       (*exporter.GetErrorString() ? exporter.GetErrorString() : "assimp failed without a message"));
 }
@@ -98,10 +92,18 @@ std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem:
   check_names(parts, path);
   // Binary STL judges each triangle as it writes it: one pass over the mesh, not two.
   if (f == MeshFormat::stl_binary) return write_stl_binary(parts, out.temporary_for(path), path);
+  // An STL solid is named after its one part, else after the file (an assembly).
+  if (f == MeshFormat::stl_ascii)
+    return write_stl_ascii(parts, parts.size() == 1 ? parts[0].name : path.stem().string(), out.temporary_for(path),
+                           path);
   std::vector<geom::Part> copies;
   const std::span<const geom::Part> ready = prepared(parts, copies);
-  if (f == MeshFormat::threemf) write_3mf(ready, out.temporary_for(path));
-  else write_with_assimp(ready, path, f, out);
+  switch (f) {
+    case MeshFormat::threemf: write_3mf(ready, out.temporary_for(path)); break;
+    case MeshFormat::ply: write_ply(ready, out.temporary_for(path), path); break;
+    case MeshFormat::glb: write_glb(ready, root_name(ready, path), out.temporary_for(path), path); break;
+    default: write_obj(ready, path, out); break;
+  }
   std::size_t triangles = 0;
   for (const geom::Part& p : ready) triangles += p.mesh.triangle_count();
   return triangles;

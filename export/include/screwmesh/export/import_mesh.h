@@ -12,7 +12,8 @@ namespace screwmesh::io {
 // its mesh; for STL and PLY, which hold one nameless mesh, after the file's stem), coloured with
 // its material's diffuse colour (grey when it has none), node transforms applied, lengths in
 // millimetres (a glTF file's metres are multiplied by 1000, a 3MF file's numbers by its unit
-// attribute's length in millimetres: 25.4 for unit="inch"). Normals are dropped and exactly
+// attribute's length in millimetres: 25.4 for unit="inch"), in the model's +Z-up frame (a glTF
+// file's +Y up is turned back: (x, y, z) → (x, −z, y)). Normals are dropped and exactly
 // coincident vertices welded, so a closed solid written unindexed (STL) reads back closed.
 // Points and lines are skipped. Throws geom::InputError(path, why) when the file cannot be read
 // or holds no triangle.

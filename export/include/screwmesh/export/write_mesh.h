@@ -9,16 +9,18 @@
 
 namespace screwmesh::io {
 
-// Writes parts to path in format f, lengths in millimetres (glTF: metres, file_units_per_millimetre).
-// OBJ, glTF and 3MF keep one named node, mesh and material colour per part; STL and PLY hold their
-// union. Triangles repeating an index are dropped first (remove_degenerate_triangles). Every
-// STL facet normal is the normal of the facet's own stored corners: binary STL is written here
-// (50-byte records; assimp's stlb path cost 20-30 times the plain write), ASCII STL by assimp
-// from a vertex triple per facet (its STL writer averages the vertex normals of a facet); OBJ, PLY and glTF get
-// angle-weighted vertex normals split at creases of more than 30°; 3MF has no normals. OBJ also
-// writes path with extension .mtl. Staged into `out`: nothing appears until out.commit().
-// Returns the number of triangles written. Throws ExportError: empty or duplicate part names, no
-// parts, degenerate geometry, write failure.
+// Writes parts to path in format f, lengths in millimetres (glTF: metres, file_units_per_millimetre,
+// and +Y up by a rotation on the root node). OBJ, glTF and 3MF keep one named node, mesh and
+// material colour per part; STL and PLY hold their union. Triangles repeating an index are dropped
+// first (remove_degenerate_triangles). STL (binary and ASCII, its solid named after the one part or
+// the file's stem), PLY and glb are written here, OBJ by assimp, 3MF by lib3mf
+// (docs/file_formats.md). Every STL facet normal is the normal of the facet's own stored corners;
+// PLY, glb and 3MF store each position once (a closed solid is closed as stored), PLY with the
+// part's colour per vertex; OBJ shares positions and gets angle-weighted vertex normals split at
+// creases of more than 30°; PLY, glb and 3MF have no normals. OBJ also writes path with extension
+// .mtl. The bytes depend on the parts alone. Staged into `out`: nothing appears until
+// out.commit(). Returns the number of triangles written. Throws ExportError: empty or duplicate
+// part names, no parts, degenerate geometry, write failure.
 std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
                        AtomicOutput& out);
 

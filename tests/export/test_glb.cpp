@@ -1,16 +1,14 @@
 // The glTF binary file: lengths in metres (glTF's unit) so that viewers show true size, one node,
 // mesh and material per part, no abort in assimp's glb2 writer on the scenes we write (assimp issue
-// 4727: a double-typed material property trips a rapidjson assertion), and the Khronos validator
-// reports no error and no warning.
-#include <cstdio>
+// 4727: a double-typed material property trips a rapidjson assertion; the file is now written by
+// screwmesh itself), and the Khronos validator reports no error, warning or info.
 #include <cstring>
-#include <sstream>
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "export_fixture.h"
+#include "gltf_validator.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_mesh.h"
 
@@ -29,20 +27,6 @@ nlohmann::json glb_json(const std::filesystem::path& p) {
   return nlohmann::json::parse(bytes.substr(20, word[3]));
 }
 
-// Runs scripts/validate_gltf.js on files (one node start: ~2 s); its exit code (3: validator not
-// installed, -1: no node) and output, one JSON line per file.
-int run_validator(const std::vector<std::filesystem::path>& files, std::string& output) {
-  if (std::system("node --version > /dev/null 2>&1") != 0) return -1;
-  std::string cmd = "node '" SCREWMESH_SOURCE_DIR "/scripts/validate_gltf.js'";
-  for (const auto& f : files) cmd += " '" + f.string() + "'";
-  cmd += " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
-}
-
 class Glb : public ScratchDir {};
 
 TEST_F(Glb, PositionsAreInMetresAndEveryPartHasANodeMeshAndColour) {
@@ -56,7 +40,7 @@ TEST_F(Glb, PositionsAreInMetresAndEveryPartHasANodeMeshAndColour) {
     const auto& mesh = j["meshes"][i];
     EXPECT_EQ(mesh["name"], parts[i].name);
     const auto& primitive = mesh["primitives"][0];
-    EXPECT_TRUE(primitive["attributes"].contains("NORMAL"));
+    EXPECT_FALSE(primitive["attributes"].contains("NORMAL"));  // readers compute flat normals (write_glb.h)
     const auto& position = j["accessors"][primitive["attributes"]["POSITION"].get<int>()];
     const Box box = bounding_box(parts[i].mesh);
     for (int k = 0; k < 3; ++k) {
@@ -86,7 +70,7 @@ TEST_F(Glb, AwkwardNamesAndSinglePartsWriteAndReadBack) {
   for (std::size_t i = 0; i < parts.size(); ++i) EXPECT_EQ(back[i].name, parts[i].name);
 }
 
-TEST_F(Glb, KhronosValidatorFindsNoErrorOrWarning) {
+TEST_F(Glb, KhronosValidatorFindsNoErrorWarningOrInfo) {
   const auto parts = three_parts();
   std::vector<std::filesystem::path> files = {dir / "assembly.glb"};
   io::write_mesh(parts, files[0], io::MeshFormat::glb);
@@ -94,19 +78,7 @@ TEST_F(Glb, KhronosValidatorFindsNoErrorOrWarning) {
     files.push_back(dir / (p.name + ".glb"));
     io::write_mesh(std::span(&p, 1), files.back(), io::MeshFormat::glb);
   }
-  std::string out;
-  const int code = run_validator(files, out);
-  if (code == -1) GTEST_SKIP() << "node is not installed";
-  if (code == 3) GTEST_SKIP() << "gltf-validator is not installed: npm install --prefix .node gltf-validator";
-  ASSERT_EQ(code, 0) << out;
-  std::istringstream lines(out);
-  std::size_t reports = 0;
-  for (std::string line; std::getline(lines, line); ++reports) {
-    const auto report = nlohmann::json::parse(line);
-    EXPECT_EQ(report["errors"], 0) << line;
-    EXPECT_EQ(report["warnings"], 0) << line;
-  }
-  EXPECT_EQ(reports, files.size());
+  expect_gltf_valid(files);
 }
 
 }  // namespace

@@ -2,45 +2,29 @@
 // from vertex normals make admesh "fix" every facet; degenerate facets make an invalid STL).
 // `admesh -e -d -v` checks exact edge matching, facet orientation and normal values; every count
 // of something it had to fix must be 0. Skipped when admesh is not installed (apt admesh).
-#include <cstdio>
 #include <map>
-#include <regex>
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
+#include "admesh_report.h"
 #include "export_fixture.h"
 #include "screwmesh/export/write_mesh.h"
 
 namespace screwmesh::test {
 namespace {
 
-// admesh's report of a file: "Label : number [number]" lines, by label (first number).
+// admesh's report, `ran` false when admesh is not installed.
 std::map<std::string, double> admesh_report(const std::filesystem::path& file, bool& ran) {
-  ran = std::system("admesh --version > /dev/null 2>&1") == 0;
-  std::map<std::string, double> report;
-  if (!ran) return report;
-  const std::string cmd = "admesh -e -d -v '" + file.string() + "' 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  ::pclose(pipe);
-  // admesh exits 0 whatever it finds: its text is the result. Two columns per line at most.
-  static const std::regex field(R"(([A-Za-z][A-Za-z0-9 ]*[A-Za-z])\s*:\s*(-?[0-9.]+))");
-  for (std::sregex_iterator it(out.begin(), out.end(), field), end; it != end; ++it)
-    report.emplace((*it)[1].str(), std::stod((*it)[2].str()));
-  return report;
+  ran = admesh_installed();
+  return ran ? test::admesh_report(file) : std::map<std::string, double>{};
 }
 
 // Nothing to fix, facets and parts as written, the enclosed volume.
 void expect_clean(const std::map<std::string, double>& r, std::size_t facets, int parts, double volume) {
-  ASSERT_TRUE(r.contains("Number of facets")) << "admesh printed no report";
+  expect_nothing_fixed(r);
+  if (!r.contains("Number of facets")) return;
   EXPECT_EQ(r.at("Number of facets"), double(facets));
   EXPECT_EQ(r.at("Number of parts"), parts);
-  for (const char* fix : {"Total disconnected facets", "Degenerate facets", "Edges fixed", "Facets removed",
-                          "Facets added", "Facets reversed", "Backwards edges", "Normals fixed"})
-    EXPECT_EQ(r.at(fix), 0) << fix;
   EXPECT_NEAR(r.at("Volume"), volume, 1e-4 * volume);
 }
 

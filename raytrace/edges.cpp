@@ -52,46 +52,49 @@ float EdgeDetector::discontinuity(const Corner& a, const Corner& b) const {
   return 0.0f;
 }
 
-void EdgeDetector::tile(Tracer& tracer, int x0, int y0, int x1, int y1, float* coverage) const {
+template <int W>
+EdgeDetector::Corner EdgeDetector::corner(const RTCRayHitNt<W>& rh, int i) const {
+  Corner k;
+  if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+    k.id = kNothing;
+    return k;
+  }
+  const Vec3f d{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
+  const unsigned prim = rh.hit.primID[i];
+  const SceneObject& o = scene_.objects[rh.hit.geomID[i]];
+  const TriangleHit hit = measure_hit(o, prim, {rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]}, d,
+                                      rh.ray.tfar[i]);
+  k.id = scene_.object_id(rh.hit.geomID[i], prim);
+  k.p = hit.p;
+  k.ng = hit.ng;
+  if (dot(k.ng, d) > 0) k.ng = {-k.ng.x, -k.ng.y, -k.ng.z};
+  k.ns = k.ng;
+  if (o.is_tubes) {
+    k.p = on_tube(o, o.triangle_segment[prim], k.p, 0.0f, k.ng);
+    k.ns = k.ng;
+  } else {
+    k.ns = unit(corner_normal(o, prim, hit.u, hit.v));
+    if (dot(k.ns, k.ng) < 0) k.ns = {-k.ns.x, -k.ns.y, -k.ns.z};
+  }
+  k.depth = float((Vec3(k.p.x, k.p.y, k.p.z) - camera_.eye()).dot(camera_.forward()));
+  return k;
+}
+
+template <int W>
+void EdgeDetector::tile(Tracer<W>& tracer, int x0, int y0, int x1, int y1, float* coverage) const {
   const int cw = x1 - x0 + 1, ch = y1 - y0 + 1, n = cw * ch;
   std::vector<Corner> corners(static_cast<std::size_t>(n));
-  const Vec3 fwd = camera_.forward();
-  const Vec3 eye = camera_.eye();
-  for (int first = 0; first < n; first += kLanes) {
-    IntersectPacket p;
-    RTCRayHit16& rh = p.rayhit;
-    for (int i = 0; i < kLanes; ++i) {
+  for (int first = 0; first < n; first += W) {
+    IntersectPacket<W> p;
+    for (int i = 0; i < W; ++i) {
       const int c = first + i;
-      p.valid[i] = c < n ? -1 : 0;
       const int cx = x0 + (c < n ? c % cw : 0), cy = y0 + (c < n ? c / cw : 0);
       const CameraRay r = camera_.ray(2.0f * float(cx) / float(width_) - 1.0f,
                                       1.0f - 2.0f * float(cy) / float(height_));
-      set_lane(rh, i, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
+      set_lane<W>(p, i, c < n, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
     }
     tracer.intersect(p, true, tracer.counts.camera);
-    for (int i = 0; i < kLanes && first + i < n; ++i) {
-      Corner& k = corners[std::size_t(first + i)];
-      if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
-        k.id = kNothing;
-        continue;
-      }
-      const Vec3f d{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
-      const float t = rh.ray.tfar[i];
-      k.id = scene_.object_id(rh.hit.geomID[i], rh.hit.primID[i]);
-      k.p = {rh.ray.org_x[i] + t * d.x, rh.ray.org_y[i] + t * d.y, rh.ray.org_z[i] + t * d.z};
-      k.depth = float((Vec3(k.p.x, k.p.y, k.p.z) - eye).dot(fwd));
-      k.ng = unit({rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]});
-      if (dot(k.ng, d) > 0) k.ng = {-k.ng.x, -k.ng.y, -k.ng.z};
-      k.ns = k.ng;
-      const SceneObject& o = scene_.objects[rh.hit.geomID[i]];
-      if (!o.is_tubes) {
-        const float* cn = &o.corner_normals[9 * rh.hit.primID[i]];
-        const float u = rh.hit.u[i], v = rh.hit.v[i], w = 1.0f - u - v;
-        k.ns = unit({w * cn[0] + u * cn[3] + v * cn[6], w * cn[1] + u * cn[4] + v * cn[7],
-                     w * cn[2] + u * cn[5] + v * cn[8]});
-        if (dot(k.ns, k.ng) < 0) k.ns = {-k.ns.x, -k.ns.y, -k.ns.z};
-      }
-    }
+    for (int i = 0; i < W && first + i < n; ++i) corners[std::size_t(first + i)] = corner<W>(p.rayhit, i);
   }
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
@@ -103,5 +106,9 @@ void EdgeDetector::tile(Tracer& tracer, int x0, int y0, int x1, int y1, float* c
           0.5f * (discontinuity(c00, c11) + discontinuity(c10, c01));
     }
 }
+
+template void EdgeDetector::tile<4>(Tracer<4>&, int, int, int, int, float*) const;
+template void EdgeDetector::tile<8>(Tracer<8>&, int, int, int, int, float*) const;
+template void EdgeDetector::tile<16>(Tracer<16>&, int, int, int, int, float*) const;
 
 }  // namespace screwmesh::raytrace

@@ -14,7 +14,8 @@ class EdgeDetector {
 
   bool enabled() const { return silhouettes_ || creases_; }
   // Line coverage in [0, 1] of the pixels [x0, x1) × [y0, y1), row by row, into coverage.
-  void tile(Tracer& tracer, int x0, int y0, int x1, int y1, float* coverage) const;
+  template <int W>
+  void tile(Tracer<W>& tracer, int x0, int y0, int x1, int y1, float* coverage) const;
 
  private:
   struct Corner {
@@ -23,6 +24,9 @@ class EdgeDetector {
     Vec3f p, ng, ns;   // hit point, geometric and shading normal (facing the camera)
   };
   float discontinuity(const Corner& a, const Corner& b) const;
+  // What the corner ray of lane i saw.
+  template <int W>
+  Corner corner(const RTCRayHitNt<W>& rh, int i) const;
 
   const Scene::Impl& scene_;
   const Camera& camera_;

@@ -1,6 +1,7 @@
 // The technical-figure integrator: direct light from one soft key light, ambient occlusion.
 #include "integrator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,11 +39,9 @@ inline float shininess_lobe(float x) {
   return x16 * x16 * x16;
 }
 
-void set_ray(RTCRay16& r, int i, Vec3f o, Vec3f d, float tfar) {
-  r.org_x[i] = o.x, r.org_y[i] = o.y, r.org_z[i] = o.z;
-  r.dir_x[i] = d.x, r.dir_y[i] = d.y, r.dir_z[i] = d.z;
-  r.tnear[i] = 0.0f, r.tfar[i] = tfar, r.time[i] = 0.0f;
-  r.mask[i] = 0xffffffffu, r.id[i] = unsigned(i), r.flags[i] = 0;
+template <int W>
+void set_ray(RTCRayNt<W>& r, int i, Vec3f o, Vec3f d, float tfar) {
+  raytrace::set_ray<W>(r, i, o.x, o.y, o.z, d.x, d.y, d.z, tfar);
 }
 
 }  // namespace
@@ -61,39 +60,35 @@ Integrator::Integrator(const Scene::Impl& scene, const Camera& camera,
   for (int k = 0; k < 4; ++k) background_[k] = white ? 1.0f : 0.0f;
 }
 
-void Integrator::shade(Tracer& tracer, IntersectPacket& camera, const PixelSampler* samplers,
-                       std::uint32_t index, float (*rgba)[4]) const {
-  const RTCRayHit16& rh = camera.rayhit;
-  Vec3f position[kLanes], normal[kLanes], albedo[kLanes];
-  float key[kLanes], specular[kLanes];
-  OccludedPacket shadow;
-  bool hit[kLanes];
-  for (int i = 0; i < kLanes; ++i) {
-    hit[i] = camera.valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-    shadow.valid[i] = 0;
-    if (!hit[i]) continue;
+template <int W>
+void Integrator::surface(const IntersectPacket<W>& camera, const PixelSampler* samplers,
+                         std::uint32_t index, SurfaceLanes<W>& s, OccludedPacket<W>& shadow) const {
+  const RTCRayHitNt<W>& rh = camera.rayhit;
+  for (int i = 0; i < W; ++i) {
+    s.hit[i] = camera.valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    if (!s.hit[i]) continue;
     const Vec3f dir{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
-    const float t = rh.ray.tfar[i];
-    Vec3f ng = normalize({rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]});
-    if (dot(ng, dir) > 0) ng = -ng;  // two-sided: open surfaces are seen from both sides
     const SceneObject& o = scene_.objects[rh.hit.geomID[i]];
     const unsigned prim = rh.hit.primID[i];
-    Vec3f n = ng;
+    const TriangleHit hit = measure_hit(o, prim, {rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]},
+                                        dir, rh.ray.tfar[i]);
+    Vec3f ng = hit.ng;
+    if (dot(ng, dir) > 0) ng = -ng;  // two-sided: open surfaces are seen from both sides
+    const Vec3f p = hit.p;
     if (o.is_tubes) {
-      const float* c = &o.line_colors[3 * o.segment_line[prim]];
-      albedo[i] = {c[0], c[1], c[2]};
+      const std::uint32_t segment = o.triangle_segment[prim];
+      const float* c = &o.line_colors[3 * o.segment_line[segment]];
+      s.albedo[i] = {c[0], c[1], c[2]};
+      s.position[i] = on_tube(o, segment, p, epsilon_, s.normal[i]);
     } else {
-      albedo[i] = {o.color[0], o.color[1], o.color[2]};
-      const float* cn = &o.corner_normals[9 * prim];
-      const float u = rh.hit.u[i], v = rh.hit.v[i], w = 1.0f - u - v;
-      const Vec3f s{w * cn[0] + u * cn[3] + v * cn[6], w * cn[1] + u * cn[4] + v * cn[7],
-                    w * cn[2] + u * cn[5] + v * cn[8]};
-      n = normalize(s);
+      s.albedo[i] = {o.color[0], o.color[1], o.color[2]};
+      Vec3f n = normalize(corner_normal(o, prim, hit.u, hit.v));
       if (dot(n, ng) < 0) n = -n;
+      s.normal[i] = n;
+      s.position[i] = p + epsilon_ * ng;
     }
-    position[i] = Vec3f{rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]} + t * dir +
-                  epsilon_ * ng;
-    normal[i] = n;
+    const Vec3f n = s.normal[i];
+    if (o.is_tubes) ng = n;
 
     // A direction in the key light's cone (uniform on the disc of its tangent plane).
     const Sample2 ls = samplers[i].get(index, 1);
@@ -101,59 +96,76 @@ void Integrator::shade(Tracer& tracer, IntersectPacket& camera, const PixelSampl
     const Vec3f l = normalize(light_ + (r * std::cos(phi)) * light_t1_ +
                               (r * std::sin(phi)) * light_t2_);
     const float ndotl = dot(n, l);
-    key[i] = ndotl > 0 && dot(ng, l) > 0 ? ndotl : 0.0f;
+    s.key[i] = ndotl > 0 && dot(ng, l) > 0 ? ndotl : 0.0f;
     const Vec3f h = normalize(l + -dir);  // Blinn-Phong half vector
-    specular[i] = key[i] > 0 ? shininess_lobe(std::max(dot(n, h), 0.0f)) : 0.0f;
-    if (key[i] > 0 && options_.shadows) {
+    s.specular[i] = s.key[i] > 0 ? shininess_lobe(std::max(dot(n, h), 0.0f)) : 0.0f;
+    if (s.key[i] > 0 && options_.shadows) {
       shadow.valid[i] = -1;
-      set_ray(shadow.ray, i, position[i], l, kInf);
+      set_ray<W>(shadow.ray, i, s.position[i], l, kInf);
     }
   }
-  if (options_.shadows) tracer.occluded(shadow, tracer.counts.shadow);
+}
 
-  float ambient[kLanes];
-  for (int i = 0; i < kLanes; ++i) ambient[i] = 1.0f;
+template <int W>
+void Integrator::ambient(Tracer<W>& tracer, const SurfaceLanes<W>& s, const PixelSampler* samplers,
+                         std::uint32_t index, float* unoccluded) const {
   const int n_ao = options_.ao_samples;
-  if (n_ao > 0) {
-    for (int i = 0; i < kLanes; ++i) ambient[i] = 0.0f;
-    for (int k = 0; k < n_ao; ++k) {
-      OccludedPacket ao;
-      for (int i = 0; i < kLanes; ++i) {
-        ao.valid[i] = hit[i] ? -1 : 0;
-        if (!hit[i]) continue;
-        // Cosine-weighted direction about the shading normal (Malley's method).
-        const Sample2 s = samplers[i].get(index * std::uint32_t(n_ao) + std::uint32_t(k), 2);
-        const float r = std::sqrt(s.u), phi = kTwoPi * s.v;
-        Vec3f t1, t2;
-        orthonormal_basis(normal[i], t1, t2);
-        const Vec3f d = (r * std::cos(phi)) * t1 + (r * std::sin(phi)) * t2 +
-                        std::sqrt(std::max(0.0f, 1.0f - s.u)) * normal[i];
-        set_ray(ao.ray, i, position[i], d, ao_distance_);
-      }
-      tracer.occluded(ao, tracer.counts.occlusion);
-      for (int i = 0; i < kLanes; ++i)
-        if (hit[i] && ao.ray.tfar[i] >= 0) ambient[i] += 1.0f / float(n_ao);
+  for (int i = 0; i < W; ++i) unoccluded[i] = n_ao > 0 ? 0.0f : 1.0f;
+  for (int k = 0; k < n_ao; ++k) {
+    OccludedPacket<W> ao;
+    clear(ao);
+    for (int i = 0; i < W; ++i) {
+      if (!s.hit[i]) continue;
+      // Cosine-weighted direction about the shading normal (Malley's method).
+      const Sample2 u = samplers[i].get(index * std::uint32_t(n_ao) + std::uint32_t(k), 2);
+      const float r = std::sqrt(u.u), phi = kTwoPi * u.v;
+      Vec3f t1, t2;
+      orthonormal_basis(s.normal[i], t1, t2);
+      const Vec3f d = (r * std::cos(phi)) * t1 + (r * std::sin(phi)) * t2 +
+                      std::sqrt(std::max(0.0f, 1.0f - u.u)) * s.normal[i];
+      ao.valid[i] = -1;
+      set_ray<W>(ao.ray, i, s.position[i], d, ao_distance_);
     }
+    tracer.occluded(ao, tracer.counts.occlusion);
+    for (int i = 0; i < W; ++i)
+      if (s.hit[i] && ao.ray.tfar[i] >= 0) unoccluded[i] += 1.0f / float(n_ao);
   }
+}
 
-  for (int i = 0; i < kLanes; ++i) {
-    if (!camera.valid[i]) {
-      for (int c = 0; c < 4; ++c) rgba[i][c] = 0.0f;
+template <int W>
+void Integrator::shade(Tracer<W>& tracer, const IntersectPacket<W>& camera,
+                       const PixelSampler* samplers, std::uint32_t index, float (*rgba)[4]) const {
+  SurfaceLanes<W> s;
+  OccludedPacket<W> shadow;
+  clear(shadow);
+  surface(camera, samplers, index, s, shadow);
+  if (options_.shadows) tracer.occluded(shadow, tracer.counts.shadow);
+  float sky_open[W];
+  ambient(tracer, s, samplers, index, sky_open);
+
+  for (int i = 0; i < W; ++i) {
+    const float* base = camera.valid[i] ? background_ : nullptr;
+    if (!s.hit[i]) {
+      for (int c = 0; c < 4; ++c) rgba[i][c] = base ? base[c] : 0.0f;
       continue;
     }
-    if (!hit[i]) {
-      for (int c = 0; c < 4; ++c) rgba[i][c] = background_[c];
-      continue;
-    }
-    const float lit = options_.shadows && shadow.valid[i] && shadow.ray.tfar[i] < 0 ? 0.0f : 1.0f;
-    const float sky = kOcclusionFloor + (1.0f - kOcclusionFloor) * ambient[i];
-    const float diffuse = kAmbient * sky + kKey * key[i] * lit;
-    const float shine = kSpecular * specular[i] * lit;
-    rgba[i][0] = albedo[i].x * diffuse + shine;
-    rgba[i][1] = albedo[i].y * diffuse + shine;
-    rgba[i][2] = albedo[i].z * diffuse + shine;
+    const float lit = shadow.valid[i] && shadow.ray.tfar[i] < 0 ? 0.0f : 1.0f;
+    const float sky = kOcclusionFloor + (1.0f - kOcclusionFloor) * sky_open[i];
+    const float diffuse = kAmbient * sky + kKey * s.key[i] * lit;
+    const float shine = kSpecular * s.specular[i] * lit;
+    rgba[i][0] = s.albedo[i].x * diffuse + shine;
+    rgba[i][1] = s.albedo[i].y * diffuse + shine;
+    rgba[i][2] = s.albedo[i].z * diffuse + shine;
     rgba[i][3] = 1.0f;
   }
 }
+
+#define SCREWMESH_INTEGRATOR_WIDTH(W)                                                         \
+  template void Integrator::shade<W>(Tracer<W>&, const IntersectPacket<W>&, const PixelSampler*, \
+                                     std::uint32_t, float (*)[4]) const;
+SCREWMESH_INTEGRATOR_WIDTH(4)
+SCREWMESH_INTEGRATOR_WIDTH(8)
+SCREWMESH_INTEGRATOR_WIDTH(16)
+#undef SCREWMESH_INTEGRATOR_WIDTH
 
 }  // namespace screwmesh::raytrace

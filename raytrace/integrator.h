@@ -2,6 +2,9 @@
 // Internal: the technical-figure integrator. One packet of camera samples in, their radiance
 // out: a soft key light with shadows, ambient occlusion and a little sky light on per-part
 // colours; what is missed is the background.
+#include <algorithm>
+#include <cmath>
+
 #include "scene_data.h"
 #include "screwmesh/raytrace/camera.h"
 #include "screwmesh/raytrace/render.h"
@@ -14,13 +17,83 @@ struct Vec3f {
   float x, y, z;
 };
 
+// Where a ray meets triangle `prim` of an object: the point, the unit geometric normal (of the
+// triangle's winding) and Embree's barycentrics (p = (1 − u − v) v0 + u v1 + v v2). Embree
+// names the triangle hit; measuring the hit here, in the same arithmetic whatever Embree's
+// instruction set, makes the picture a function of which triangle is hit only: Embree's own t,
+// u, v and Ng round differently with and without FMA, enough to flip a line or shadow sample.
+struct TriangleHit {
+  Vec3f p, ng;
+  float u, v;
+};
+inline TriangleHit measure_hit(const SceneObject& o, unsigned prim, Vec3f org, Vec3f dir, float t_embree) {
+  const std::uint32_t* t = &o.indices[3 * prim];
+  const float* a = &o.positions[3 * t[0]];
+  const float* b = &o.positions[3 * t[1]];
+  const float* c = &o.positions[3 * t[2]];
+  const Vec3f e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const auto dot = [](Vec3f x, Vec3f y) { return x.x * y.x + x.y * y.y + x.z * y.z; };
+  const Vec3f n{e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x};
+  const float denom = dot(n, dir);
+  const Vec3f ao{a[0] - org.x, a[1] - org.y, a[2] - org.z};
+  const float tt = denom != 0.0f ? dot(n, ao) / denom : t_embree;  // edge-on: Embree's word
+  TriangleHit h;
+  h.p = {org.x + tt * dir.x, org.y + tt * dir.y, org.z + tt * dir.z};
+  const Vec3f ap{h.p.x - a[0], h.p.y - a[1], h.p.z - a[2]};
+  const float d00 = dot(e1, e1), d01 = dot(e1, e2), d11 = dot(e2, e2);
+  const float d20 = dot(ap, e1), d21 = dot(ap, e2), det = d00 * d11 - d01 * d01;
+  h.u = det != 0.0f ? std::clamp((d11 * d20 - d01 * d21) / det, 0.0f, 1.0f) : 0.0f;
+  h.v = det != 0.0f ? std::clamp((d00 * d21 - d01 * d20) / det, 0.0f, 1.0f - h.u) : 0.0f;
+  const float len = std::sqrt(dot(n, n));
+  h.ng = len > 0 ? Vec3f{n.x / len, n.y / len, n.z / len} : Vec3f{0, 0, 1};
+  return h;
+}
+
+// A hit p on tube segment `segment` moved onto the tube's exact surface and lifted off it by
+// `lift`; its outward normal in n. The tubes are drawn as inscribed polygons (tube_mesh.h):
+// shading from the exact surface hides the facets, and a shadow ray from just outside it
+// cannot hit its own tube.
+inline Vec3f on_tube(const SceneObject& o, std::uint32_t segment, Vec3f p, float lift, Vec3f& n) {
+  const float* e = &o.segment_ends[6 * segment];
+  const Vec3f ab{e[3] - e[0], e[4] - e[1], e[5] - e[2]}, ap{p.x - e[0], p.y - e[1], p.z - e[2]};
+  const float len2 = ab.x * ab.x + ab.y * ab.y + ab.z * ab.z;
+  const float t = len2 > 0 ? std::clamp((ap.x * ab.x + ap.y * ab.y + ap.z * ab.z) / len2, 0.0f, 1.0f) : 0.0f;
+  // From the nearest point of the axis: the rounded ends are spheres about the end points.
+  const Vec3f radial{ap.x - t * ab.x, ap.y - t * ab.y, ap.z - t * ab.z};
+  const float len = std::sqrt(radial.x * radial.x + radial.y * radial.y + radial.z * radial.z);
+  n = len > 0 ? Vec3f{radial.x / len, radial.y / len, radial.z / len} : Vec3f{0, 0, 1};
+  const float r = o.segment_radius[segment] + lift;
+  return {e[0] + t * ab.x + r * n.x, e[1] + t * ab.y + r * n.y, e[2] + t * ab.z + r * n.z};
+}
+
+// The smooth normal of triangle `prim` of a part at barycentric (u, v): its corner normals
+// interpolated, not yet of unit length.
+inline Vec3f corner_normal(const SceneObject& o, unsigned prim, float u, float v) {
+  const float* cn = &o.corner_normals[9 * prim];
+  const float w = 1.0f - u - v;
+  return {w * cn[0] + u * cn[3] + v * cn[6], w * cn[1] + u * cn[4] + v * cn[7],
+          w * cn[2] + u * cn[5] + v * cn[8]};
+}
+
+// What the integrator knows of the surface each lane of a camera packet hit.
+template <int W>
+struct SurfaceLanes {
+  bool hit[W];
+  Vec3f position[W];  // lifted off the surface along the geometric normal
+  Vec3f normal[W];    // shading normal, facing the camera
+  Vec3f albedo[W];
+  float key[W];       // cosine toward the sampled key-light direction, 0 when facing away
+  float specular[W];  // Blinn-Phong lobe toward that direction
+};
+
 class Integrator {
  public:
   Integrator(const Scene::Impl& scene, const Camera& camera, const RenderOptions& options);
 
   // Shades the camera packet (already traced) with the lanes' samplers at sample `index`;
   // writes linear, premultiplied RGBA per lane (zero for invalid lanes).
-  void shade(Tracer& tracer, IntersectPacket& camera, const PixelSampler* samplers,
+  template <int W>
+  void shade(Tracer<W>& tracer, const IntersectPacket<W>& camera, const PixelSampler* samplers,
              std::uint32_t index, float (*rgba)[4]) const;
 
   // The dimensions of the sampler this integrator uses: 0 the film position, 1 the light,
@@ -28,6 +101,15 @@ class Integrator {
   static constexpr std::uint32_t kFilmDimension = 0;
 
  private:
+  // The hit surfaces, and the shadow rays toward the key light in `shadow`.
+  template <int W>
+  void surface(const IntersectPacket<W>& camera, const PixelSampler* samplers,
+               std::uint32_t index, SurfaceLanes<W>& s, OccludedPacket<W>& shadow) const;
+  // The unoccluded fraction of the sky over each hit lane (1 without occlusion rays).
+  template <int W>
+  void ambient(Tracer<W>& tracer, const SurfaceLanes<W>& s, const PixelSampler* samplers,
+               std::uint32_t index, float* unoccluded) const;
+
   const Scene::Impl& scene_;
   RenderOptions options_;
   Vec3f light_, light_t1_, light_t2_;  // toward the key light, world; and a basis around it

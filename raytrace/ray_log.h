@@ -1,7 +1,6 @@
 #pragma once
 // Internal: every ray packet of one render (RenderOptions::ray_log), and the replay of exactly
-// those rtcIntersect16 / rtcOccluded16 calls without shading — the benchmark's measure of what
-// traversal alone costs.
+// those Embree calls without shading — the benchmark's measure of what traversal alone costs.
 #include <mutex>
 #include <vector>
 
@@ -12,7 +11,21 @@ namespace screwmesh::raytrace {
 
 struct RayLog {
   std::mutex mutex;
-  std::vector<TileRays> tiles;
+  int width = 0;  // the packet width of the logged render: which of the tile lists holds it
+  std::vector<TileRays<4>> tiles4;
+  std::vector<TileRays<8>> tiles8;
+  std::vector<TileRays<16>> tiles16;
+
+  template <int W>
+  std::vector<TileRays<W>>& tiles() {
+    if constexpr (W == 4) return tiles4;
+    else if constexpr (W == 8) return tiles8;
+    else return tiles16;
+  }
+  template <int W>
+  const std::vector<TileRays<W>>& tiles() const {
+    return const_cast<RayLog*>(this)->tiles<W>();
+  }
   std::size_t rays() const;
 };
 

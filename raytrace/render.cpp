@@ -1,4 +1,5 @@
-// render: tiles in parallel, camera samples through the integrator, lines, film to 8 bits.
+// render: tiles in parallel, camera samples through the integrator, lines, film to 8 bits —
+// in ray packets of the width the device traces natively.
 #include "screwmesh/raytrace/render.h"
 
 #include <tbb/blocked_range.h>
@@ -6,14 +7,13 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "edges.h"
+#include "film.h"
 #include "integrator.h"
 #include "ray_log.h"
 #include "screwmesh/geom/input_error.h"
@@ -22,9 +22,6 @@
 namespace screwmesh::raytrace {
 
 namespace {
-
-constexpr int kTile = 16;   // pixels a side
-constexpr int kBlock = 4;   // a camera packet is a 4 × 4 block of pixels
 
 void validate(const RenderOptions& o) {
   const auto need = [](bool ok, const char* field, const std::string& what) {
@@ -42,33 +39,101 @@ void validate(const RenderOptions& o) {
        "must be a non-zero vector");
 }
 
-// Linear [0, 1] to 8-bit sRGB through a table (IEC 61966-2-1).
-struct SrgbTable {
-  static constexpr int kSize = 4096;
-  std::array<std::uint8_t, kSize + 1> value;
-  SrgbTable() {
-    for (int i = 0; i <= kSize; ++i) {
-      const double x = double(i) / kSize;
-      const double s = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
-      value[std::size_t(i)] = std::uint8_t(std::lround(255.0 * s));
-    }
-  }
-  std::uint8_t operator()(float x) const {
-    return value[std::size_t(std::clamp(x, 0.0f, 1.0f) * kSize + 0.5f)];
-  }
+// A camera packet is a block of pixels: 4 × 4 for 16 lanes, 4 × 2 for 8, 2 × 2 for 4.
+template <int W>
+struct PixelBlock {
+  static constexpr int width = W == 4 ? 2 : 4;
+  static constexpr int height = W / width;
+  static int x(int lane) { return lane % width; }
+  static int y(int lane) { return lane / width; }
 };
 
-void fill_camera_packet(IntersectPacket& p, const Camera& camera, const PixelSampler* samplers,
+// What every tile of one render shares.
+struct RenderJob {
+  const Scene::Impl& scene;
+  const Camera& camera;
+  const RenderOptions& options;
+  const Integrator integrator;
+  const EdgeDetector edges;
+  const std::array<float, 3> line;
+  std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0}, occlusion_rays{0};
+
+  RenderJob(const Scene::Impl& s, const Camera& c, const RenderOptions& o)
+      : scene(s), camera(c), options(o), integrator(s, c, o), edges(s, c, o),
+        line{float(o.line_color.x()), float(o.line_color.y()), float(o.line_color.z())} {}
+};
+
+// Lane i: a camera ray through sample `index` of its pixel; lanes off the image are inactive.
+template <int W>
+void fill_camera_packet(IntersectPacket<W>& p, const Camera& camera, const PixelSampler* samplers,
                         std::uint32_t index, int bx, int by, int width, int height) {
-  RTCRayHit16& rh = p.rayhit;
   const float sx = 2.0f / float(width), sy = 2.0f / float(height);
-  for (int i = 0; i < kLanes; ++i) {
-    const int x = bx + i % kBlock, y = by + i / kBlock;
-    p.valid[i] = x < width && y < height ? -1 : 0;
+  for (int i = 0; i < W; ++i) {
+    const int x = bx + PixelBlock<W>::x(i), y = by + PixelBlock<W>::y(i);
     const Sample2 s = samplers[i].get(index, Integrator::kFilmDimension);
     const CameraRay r = camera.ray((float(x) + s.u) * sx - 1.0f, 1.0f - (float(y) + s.v) * sy);
-    set_lane(rh, i, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
+    set_lane<W>(p, i, x < width && y < height, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
   }
+}
+
+// Every sample of the pixel block at (bx, by), shaded into the film.
+template <int W>
+void trace_block(const RenderJob& job, Tracer<W>& tracer, int bx, int by, TileFilm& film) {
+  const RenderOptions& o = job.options;
+  PixelSampler samplers[W];
+  for (int i = 0; i < W; ++i)
+    samplers[i] = PixelSampler(o.seed, bx + PixelBlock<W>::x(i), by + PixelBlock<W>::y(i));
+  for (int k = 0; k < o.samples_per_pixel; ++k) {
+    IntersectPacket<W> p;
+    fill_camera_packet<W>(p, job.camera, samplers, std::uint32_t(k), bx, by, o.width, o.height);
+    tracer.intersect(p, true, tracer.counts.camera);
+    float rgba[W][4];
+    job.integrator.shade<W>(tracer, p, samplers, std::uint32_t(k), rgba);
+    for (int i = 0; i < W; ++i)
+      if (p.valid[i]) film.add(bx + PixelBlock<W>::x(i), by + PixelBlock<W>::y(i), rgba[i]);
+  }
+}
+
+template <int W>
+void render_tile(RenderJob& job, int x0, int y0, int x1, int y1, Image& image) {
+  DenormalsOff ftz;
+  TileRays<W> log;
+  RayLog* ray_log = job.options.ray_log;
+  Tracer<W> tracer(job.scene.scene, ray_log ? &log : nullptr);
+  TileFilm film(x0, y0, x1, y1);
+  for (int by = y0; by < y1; by += PixelBlock<W>::height)
+    for (int bx = x0; bx < x1; bx += PixelBlock<W>::width) trace_block<W>(job, tracer, bx, by, film);
+  float coverage[TileFilm::kSize * TileFilm::kSize] = {};
+  if (job.edges.enabled()) job.edges.tile<W>(tracer, x0, y0, x1, y1, coverage);
+  film.resolve(coverage, job.options.samples_per_pixel, job.line.data(), image);
+  job.camera_rays += tracer.counts.camera;
+  job.shadow_rays += tracer.counts.shadow;
+  job.occlusion_rays += tracer.counts.occlusion;
+  if (ray_log) {
+    std::lock_guard lock(ray_log->mutex);
+    ray_log->width = W;
+    ray_log->tiles<W>().push_back(std::move(log));
+  }
+}
+
+template <int W>
+void render_tiles(RenderJob& job, Image& image) {
+  const int width = job.options.width, height = job.options.height, t = TileFilm::kSize;
+  const int tiles_x = (width + t - 1) / t, tiles = tiles_x * ((height + t - 1) / t);
+  std::atomic<int> tiles_done{0};
+  ProgressBar progress("rendering", job.options.progress,
+                       [&] { return Progress{double(tiles_done) / tiles, ""}; });
+  tbb::task_arena arena(job.options.threads > 0 ? job.options.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
+      for (int k = r.begin(); k < r.end(); ++k) {
+        const int x0 = (k % tiles_x) * t, y0 = (k / tiles_x) * t;
+        render_tile<W>(job, x0, y0, std::min(x0 + t, width), std::min(y0 + t, height), image);
+        ++tiles_done;
+        progress.tick();
+      }
+    });
+  });
 }
 
 }  // namespace
@@ -77,87 +142,19 @@ Image render(const Scene& scene, const Camera& camera, const RenderOptions& opti
              RenderStats* stats) {
   validate(options);
   const auto start = std::chrono::steady_clock::now();
-  const Scene::Impl& s = scene.impl();
-  const int width = options.width, height = options.height;
-  const Integrator integrator(s, camera, options);
-  const EdgeDetector edges(s, camera, options);
-  static const SrgbTable srgb;
-  const float line[3] = {float(options.line_color.x()), float(options.line_color.y()),
-                         float(options.line_color.z())};
-  const bool transparent = options.background == Background::transparent;
-  const int spp = options.samples_per_pixel;
-
-  Image image(width, height, transparent);
-  const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
-  const int tiles = tiles_x * tiles_y;
-  std::atomic<int> tiles_done{0};
-  ProgressBar progress("rendering", options.progress, [&] { return Progress{double(tiles_done) / tiles, ""}; });
-  std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0}, occlusion_rays{0};
-
-  const auto render_tile = [&](int tile) {
-    DenormalsOff ftz;
-    const int x0 = (tile % tiles_x) * kTile, y0 = (tile / tiles_x) * kTile;
-    const int x1 = std::min(x0 + kTile, width), y1 = std::min(y0 + kTile, height);
-    TileRays log;
-    Tracer tracer(s.scene, options.ray_log ? &log : nullptr);
-    float film[kTile * kTile][4] = {};
-    for (int by = y0; by < y1; by += kBlock)
-      for (int bx = x0; bx < x1; bx += kBlock) {
-        PixelSampler samplers[kLanes];
-        for (int i = 0; i < kLanes; ++i)
-          samplers[i] = PixelSampler(options.seed, bx + i % kBlock, by + i / kBlock);
-        for (int k = 0; k < spp; ++k) {
-          IntersectPacket p;
-          fill_camera_packet(p, camera, samplers, std::uint32_t(k), bx, by, width, height);
-          tracer.intersect(p, true, tracer.counts.camera);
-          float rgba[kLanes][4];
-          integrator.shade(tracer, p, samplers, std::uint32_t(k), rgba);
-          for (int i = 0; i < kLanes; ++i) {
-            if (!p.valid[i]) continue;
-            float* f = film[(by - y0 + i / kBlock) * kTile + (bx - x0 + i % kBlock)];
-            for (int c = 0; c < 4; ++c) f[c] += rgba[i][c];
-          }
-        }
-      }
-    float coverage[kTile * kTile] = {};
-    if (edges.enabled()) edges.tile(tracer, x0, y0, x1, y1, coverage);
-    const float inv = 1.0f / float(spp);
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        const float* f = film[(y - y0) * kTile + (x - x0)];
-        const float e = coverage[(y - y0) * (x1 - x0) + (x - x0)];
-        // The line over the shaded picture, premultiplied; then back to straight alpha.
-        const float a = f[3] * inv * (1 - e) + e;
-        std::uint8_t* out = &image.rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4];
-        for (int c = 0; c < 3; ++c) {
-          const float premultiplied = f[c] * inv * (1 - e) + line[c] * e;
-          out[c] = srgb(a > 0 ? premultiplied / a : 0.0f);
-        }
-        out[3] = std::uint8_t(std::lround(255.0f * std::clamp(a, 0.0f, 1.0f)));
-      }
-    camera_rays += tracer.counts.camera;
-    shadow_rays += tracer.counts.shadow;
-    occlusion_rays += tracer.counts.occlusion;
-    if (options.ray_log) {
-      std::lock_guard lock(options.ray_log->mutex);
-      options.ray_log->tiles.push_back(std::move(log));
-    }
-    ++tiles_done;
-    progress.tick();
-  };
-
-  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1),
-                      [&](const tbb::blocked_range<int>& r) {
-                        for (int t = r.begin(); t < r.end(); ++t) render_tile(t);
-                      });
-  });
+  RenderJob job(scene.impl(), camera, options);
+  Image image(options.width, options.height, options.background == Background::transparent);
+  switch (scene.impl().packet_width()) {
+    case 16: render_tiles<16>(job, image); break;
+    case 8: render_tiles<8>(job, image); break;
+    default: render_tiles<4>(job, image); break;
+  }
   if (stats) {
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    stats->camera_rays = camera_rays;
-    stats->shadow_rays = shadow_rays;
-    stats->occlusion_rays = occlusion_rays;
+    stats->camera_rays = job.camera_rays;
+    stats->shadow_rays = job.shadow_rays;
+    stats->occlusion_rays = job.occlusion_rays;
+    stats->packet_width = scene.impl().packet_width();
   }
   return image;
 }

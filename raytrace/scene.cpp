@@ -1,26 +1,19 @@
 // Scene: validation, smooth corner normals, and the Embree geometries.
 #include "screwmesh/raytrace/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "scene_data.h"
+#include "tube_mesh.h"
 #include "screwmesh/geom/input_error.h"
 
 namespace screwmesh::raytrace {
 
-RTCDevice embree_device() {
-  static RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice("verbose=0");
-    if (!d) throw std::runtime_error("Embree: cannot create a device");
-    return d;
-  }();
-  return device;
-}
-
-void check_embree(const char* what) {
-  const RTCError e = rtcGetDeviceError(embree_device());
+void check_embree(RTCDevice device, const char* what) {
+  const RTCError e = rtcGetDeviceError(device);
   if (e != RTC_ERROR_NONE)
     throw std::runtime_error(std::string("Embree: ") + what + " failed (error " +
                              std::to_string(int(e)) + ")");
@@ -102,70 +95,66 @@ void validate_line(const Polyline& line, std::size_t i) {
   check_color(line.color, field + ".color");
 }
 
-void add_part(Scene::Impl& s, const geom::Part& part, double smooth_angle_deg) {
-  const auto& m = part.mesh;
-  RTCGeometry g = rtcNewGeometry(embree_device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+// The object's triangles (its own positions and indices) as Embree geometry geomID = its index.
+void attach(Scene::Impl& s, SceneObject o) {
+  RTCGeometry g = rtcNewGeometry(s.device.impl().handle, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertices.size()));
-  for (std::size_t i = 0; i < m.vertices.size(); ++i)
-    for (int j = 0; j < 3; ++j) v[3 * i + j] = float(m.vertices[i][j]);
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), o.positions.size() / 3));
+  std::copy(o.positions.begin(), o.positions.end(), v);
   auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), m.triangles.size()));
-  for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    for (int j = 0; j < 3; ++j) idx[3 * t + j] = m.triangles[t][j];
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), o.indices.size() / 3));
+  std::copy(o.indices.begin(), o.indices.end(), idx);
   rtcCommitGeometry(g);
   rtcAttachGeometryByID(s.scene, g, unsigned(s.objects.size()));
   rtcReleaseGeometry(g);
+  s.objects.push_back(std::move(o));
+}
 
+void add_part(Scene::Impl& s, const geom::Part& part, double smooth_angle_deg) {
+  const auto& m = part.mesh;
   SceneObject o;
+  for (const Vec3& p : m.vertices)
+    for (int j = 0; j < 3; ++j) o.positions.push_back(float(p[j]));
+  for (const auto& t : m.triangles) o.indices.insert(o.indices.end(), t.begin(), t.end());
   for (int j = 0; j < 3; ++j) o.color[j] = float(part.color[j]);
   o.corner_normals = corner_normals(m, smooth_angle_deg);
-  s.objects.push_back(std::move(o));
+  attach(s, std::move(o));
   s.triangles += m.triangles.size();
 }
 
-// All polylines as one geometry of round linear curves; the flags tell Embree which segments
-// continue a neighbour so that joints are seamless and only the two ends are capped.
+// All polylines as one triangle geometry of tubes (tube_mesh.h). Each segment and each point
+// (its ball) is a segment of the tables the shading projects onto the exact tube.
 void add_tubes(Scene::Impl& s, const std::vector<Polyline>& lines, double auto_radius) {
-  std::size_t nv = 0, ns = 0;
-  for (const Polyline& l : lines) nv += l.points.size(), ns += l.points.size() - 1;
-  RTCGeometry g = rtcNewGeometry(embree_device(), RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), nv));
-  auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), ns));
-  auto* flags = static_cast<std::uint8_t*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, sizeof(std::uint8_t), ns));
   SceneObject o;
   o.is_tubes = true;
-  std::size_t vi = 0, si = 0;
+  TubeTriangles t;
+  const auto add_segment = [&](std::size_t line, const Vec3& a, const Vec3& b, float r) {
+    o.segment_line.push_back(std::uint32_t(line));
+    for (const Vec3* e : {&a, &b})
+      for (int j = 0; j < 3; ++j) o.segment_ends.push_back(float((*e)[j]));
+    o.segment_radius.push_back(r);
+    return std::uint32_t(o.segment_radius.size() - 1);
+  };
   for (std::size_t li = 0; li < lines.size(); ++li) {
     const Polyline& l = lines[li];
     const float r = float(l.radius > 0 ? l.radius : auto_radius);
-    for (std::size_t p = 0; p < l.points.size(); ++p) {
-      for (int j = 0; j < 3; ++j) v[4 * (vi + p) + j] = float(l.points[p][j]);
-      v[4 * (vi + p) + 3] = r;
-    }
-    for (std::size_t p = 0; p + 1 < l.points.size(); ++p, ++si) {
-      idx[si] = std::uint32_t(vi + p);
-      flags[si] = std::uint8_t((p > 0 ? RTC_CURVE_FLAG_NEIGHBOR_LEFT : 0) |
-                               (p + 2 < l.points.size() ? RTC_CURVE_FLAG_NEIGHBOR_RIGHT : 0));
-      o.segment_line.push_back(std::uint32_t(li));
-    }
-    vi += l.points.size();
+    for (std::size_t p = 0; p + 1 < l.points.size(); ++p)
+      append_cylinder(t, l.points[p], l.points[p + 1], r, add_segment(li, l.points[p], l.points[p + 1], r));
+    for (const Vec3& p : l.points) append_ball(t, p, r, add_segment(li, p, p, r));
     for (int j = 0; j < 3; ++j) o.line_colors.push_back(float(l.color[j]));
+    s.segments += l.points.size() - 1;
   }
-  rtcCommitGeometry(g);
-  rtcAttachGeometryByID(s.scene, g, unsigned(s.objects.size()));
-  rtcReleaseGeometry(g);
-  s.objects.push_back(std::move(o));
-  s.segments += ns;
+  o.positions = std::move(t.vertices);
+  o.indices = std::move(t.indices);
+  o.triangle_segment = std::move(t.segment);
+  attach(s, std::move(o));
 }
 
 }  // namespace
 
-Scene::Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines, double smooth_angle_deg)
-    : impl_(std::make_unique<Impl>()) {
+Scene::Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines, double smooth_angle_deg,
+             const Device& device)
+    : impl_(std::make_unique<Impl>(device)) {
   for (std::size_t i = 0; i < parts.size(); ++i) validate_part(parts[i], i);
   for (std::size_t i = 0; i < lines.size(); ++i) validate_line(lines[i], i);
   Impl& s = *impl_;
@@ -176,7 +165,7 @@ Scene::Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines, double 
     for (const auto& p : l.points) s.bounds.extend(p);
   const double auto_radius = 0.003 * s.bounds.diagonal();
 
-  s.scene = rtcNewScene(embree_device());
+  s.scene = rtcNewScene(s.device.impl().handle);
   rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_HIGH);
   // Watertight triangle tests: a corner ray through a shared edge must not slip between the two
   // triangles, which would print a speck of silhouette line in the middle of a smooth surface.
@@ -194,7 +183,7 @@ Scene::Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines, double 
         for (double sign : {-r, r}) s.framing.push_back(p + sign * Vec3::Unit(axis));
   }
   rtcCommitScene(s.scene);
-  check_embree("building the scene");
+  check_embree(s.device.impl().handle, "building the scene");
   s.bounds = Bounds3{};
   for (const auto& p : s.framing) s.bounds.extend(p);
 }
@@ -207,5 +196,6 @@ const Bounds3& Scene::bounds() const { return impl_->bounds; }
 const std::vector<Vec3>& Scene::framing_points() const { return impl_->framing; }
 std::size_t Scene::triangle_count() const { return impl_->triangles; }
 std::size_t Scene::segment_count() const { return impl_->segments; }
+int Scene::packet_width() const { return impl_->packet_width(); }
 
 }  // namespace screwmesh::raytrace

@@ -3,28 +3,42 @@
 #include <embree3/rtcore.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "screwmesh/raytrace/device.h"
 #include "screwmesh/raytrace/scene.h"
 
 namespace screwmesh::raytrace {
 
-// The process's one Embree device. No "threads=" in its config: that would cap TBB for the
-// whole process (STACK.md); the renderer limits its threads with a task_arena instead.
-RTCDevice embree_device();
-// Throws std::runtime_error naming `what` if Embree reported an error on the device.
-void check_embree(const char* what);
+struct Device::Impl {
+  RTCDevice handle = nullptr;
+  std::string config;
+  int packet_width = 4;
+  ~Impl();
+};
 
-// One Embree geometry: a part (triangles) or all tubes together (round linear curves).
+// Throws std::runtime_error naming `what` if Embree reported an error on the device.
+void check_embree(RTCDevice device, const char* what);
+
+// One Embree geometry: a part, or all tubes together (triangles both).
 struct SceneObject {
   bool is_tubes = false;
+  std::vector<float> positions;               // 3 floats a vertex, as Embree has them
+  std::vector<std::uint32_t> indices;         // 3 a triangle
   float color[3] = {0.7f, 0.7f, 0.7f};        // parts
   std::vector<float> corner_normals;          // parts: 9 floats a triangle, unit, outward
-  std::vector<std::uint32_t> segment_line;    // tubes: primID → index of the polyline
-  std::vector<float> line_colors;             // tubes: 3 floats a polyline
+  // Tubes: each triangle approximates a segment (a cylinder about two points, or a ball about
+  // one, whose two ends are then equal) of a polyline.
+  std::vector<std::uint32_t> triangle_segment;  // primID → segment
+  std::vector<std::uint32_t> segment_line;      // segment → index of the polyline
+  std::vector<float> segment_ends;              // 6 floats a segment, its two axis points
+  std::vector<float> segment_radius;            // per segment
+  std::vector<float> line_colors;               // 3 floats a polyline
 };
 
 struct Scene::Impl {
+  Device device;  // declared first: it outlives the scene built on it
   RTCScene scene = nullptr;
   std::vector<SceneObject> objects;  // indexed by geomID
   Bounds3 bounds;
@@ -34,8 +48,10 @@ struct Scene::Impl {
   // The identity the silhouette pass compares: each part and each polyline is its own object.
   std::uint32_t object_id(std::uint32_t geom_id, std::uint32_t prim_id) const {
     const SceneObject& o = objects[geom_id];
-    return o.is_tubes ? 0x40000000u + o.segment_line[prim_id] : geom_id;
+    return o.is_tubes ? 0x40000000u + o.segment_line[o.triangle_segment[prim_id]] : geom_id;
   }
+  explicit Impl(Device d) : device(std::move(d)) {}
+  int packet_width() const { return device.packet_width(); }
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
   }

@@ -1,16 +1,16 @@
 #pragma once
-// Internal: the renderer's only door to Embree traversal — 16-ray packets, rays counted, and
-// (for the benchmark) every packet logged so that traversal alone can be replayed.
+// Internal: the renderer's only door to Embree traversal — ray packets of the width W the
+// device traces natively (4, 8 or 16), rays counted, and (for the benchmark) every packet
+// logged so that traversal alone can be replayed.
 #include <embree3/rtcore.h>
 #include <xmmintrin.h>
 #include <pmmintrin.h>
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace screwmesh::raytrace {
-
-constexpr int kLanes = 16;
 
 // Flush-to-zero and denormals-are-zero for the scope (Embree's traversal wants them in every
 // thread that traces, STACK.md); the caller's MXCSR is restored after, so TBB workers that later
@@ -26,30 +26,78 @@ class DenormalsOff {
   unsigned saved_;
 };
 
+// A W-wide packet and its valid mask. alignas(64) puts the mask at 64 and the rays at 4·W
+// bytes: the 16/32/64-byte alignment Embree's 4/8/16-wide calls require.
+template <int W>
 struct alignas(64) IntersectPacket {
-  int valid[kLanes];
-  RTCRayHit16 rayhit;
+  int valid[W];
+  RTCRayHitNt<W> rayhit;
 };
+template <int W>
 struct alignas(64) OccludedPacket {
-  int valid[kLanes];
-  RTCRay16 ray;
+  int valid[W];
+  RTCRayNt<W> ray;
 };
 
-// Lane i of a closest-hit packet: the ray (o, d) over [0, ∞), no hit yet.
-inline void set_lane(RTCRayHit16& rh, int i, float ox, float oy, float oz, float dx, float dy,
-                     float dz) {
-  rh.ray.org_x[i] = ox, rh.ray.org_y[i] = oy, rh.ray.org_z[i] = oz;
-  rh.ray.dir_x[i] = dx, rh.ray.dir_y[i] = dy, rh.ray.dir_z[i] = dz;
-  rh.ray.tnear[i] = 0.0f, rh.ray.tfar[i] = __builtin_inff();
-  rh.ray.time[i] = 0.0f, rh.ray.mask[i] = 0xffffffffu, rh.ray.id[i] = unsigned(i);
-  rh.ray.flags[i] = 0;
-  rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+// Lane i: the ray (o, d) over [0, tfar].
+template <int W>
+inline void set_ray(RTCRayNt<W>& r, int i, float ox, float oy, float oz, float dx, float dy,
+                    float dz, float tfar) {
+  r.org_x[i] = ox, r.org_y[i] = oy, r.org_z[i] = oz;
+  r.dir_x[i] = dx, r.dir_y[i] = dy, r.dir_z[i] = dz;
+  r.tnear[i] = 0.0f, r.tfar[i] = tfar, r.time[i] = 0.0f;
+  r.mask[i] = 0xffffffffu, r.id[i] = unsigned(i), r.flags[i] = 0;
+}
+
+// Lane i inactive, and every field of it defined: where a packet is not native to the ISA,
+// Embree splits it by tnear ≤ tfar rather than by the mask, so a lane of garbage would be
+// traced (an assertion in bvh_intersector_hybrid on AVX2 machines). tfar = −∞ keeps it out.
+template <int W>
+inline void set_inactive(RTCRayNt<W>& r, int i) {
+  set_ray<W>(r, i, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, -std::numeric_limits<float>::infinity());
+  r.mask[i] = 0;
+}
+
+// Lane i of a closest-hit packet: the ray (o, d) over [0, ∞), no hit yet; or inactive.
+template <int W>
+inline void set_lane(IntersectPacket<W>& p, int i, bool active, float ox, float oy, float oz,
+                     float dx, float dy, float dz) {
+  RTCRayHitNt<W>& rh = p.rayhit;
+  p.valid[i] = active ? -1 : 0;
+  if (active)
+    set_ray<W>(rh.ray, i, ox, oy, oz, dx, dy, dz, std::numeric_limits<float>::infinity());
+  else
+    set_inactive<W>(rh.ray, i);
+  rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+  for (int l = 0; l < RTC_MAX_INSTANCE_LEVEL_COUNT; ++l) rh.hit.instID[l][i] = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.Ng_x[i] = rh.hit.Ng_y[i] = rh.hit.Ng_z[i] = rh.hit.u[i] = rh.hit.v[i] = 0.0f;
+}
+
+// An any-hit packet with every lane inactive; set_ray and valid = −1 turn lanes on.
+template <int W>
+inline void clear(OccludedPacket<W>& p) {
+  for (int i = 0; i < W; ++i) p.valid[i] = 0, set_inactive<W>(p.ray, i);
+}
+
+// The W-wide Embree calls (RTCRayHitNt<W> has the layout of RTCRayHit4/8/16).
+template <int W>
+inline void embree_intersect(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHitNt<W>* rh) {
+  if constexpr (W == 4) rtcIntersect4(valid, s, c, reinterpret_cast<RTCRayHit4*>(rh));
+  else if constexpr (W == 8) rtcIntersect8(valid, s, c, reinterpret_cast<RTCRayHit8*>(rh));
+  else rtcIntersect16(valid, s, c, reinterpret_cast<RTCRayHit16*>(rh));
+}
+template <int W>
+inline void embree_occluded(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayNt<W>* r) {
+  if constexpr (W == 4) rtcOccluded4(valid, s, c, reinterpret_cast<RTCRay4*>(r));
+  else if constexpr (W == 8) rtcOccluded8(valid, s, c, reinterpret_cast<RTCRay8*>(r));
+  else rtcOccluded16(valid, s, c, reinterpret_cast<RTCRay16*>(r));
 }
 
 // The packets one tile traced, in order.
+template <int W>
 struct TileRays {
-  std::vector<IntersectPacket> intersect;
-  std::vector<OccludedPacket> occluded;
+  std::vector<IntersectPacket<W>> intersect;
+  std::vector<OccludedPacket<W>> occluded;
   std::vector<std::uint8_t> coherent;  // per intersect packet
 };
 
@@ -57,39 +105,40 @@ struct RayCounts {
   std::uint64_t camera = 0, shadow = 0, occlusion = 0;
 };
 
+template <int W>
 class Tracer {
  public:
-  Tracer(RTCScene scene, TileRays* log) : scene_(scene), log_(log) {}
+  Tracer(RTCScene scene, TileRays<W>* log) : scene_(scene), log_(log) {}
 
   // Closest hits of the valid lanes (camera rays: coherent).
-  void intersect(IntersectPacket& p, bool coherent, std::uint64_t& counter) {
+  void intersect(IntersectPacket<W>& p, bool coherent, std::uint64_t& counter) {
     counter += count(p.valid);
     if (log_) log_->intersect.push_back(p), log_->coherent.push_back(coherent);
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     if (coherent) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect16(p.valid, scene_, &ctx, &p.rayhit);
+    embree_intersect<W>(p.valid, scene_, &ctx, &p.rayhit);
   }
   // Any hit of the valid lanes: tfar becomes −∞ where the segment is blocked.
-  void occluded(OccludedPacket& p, std::uint64_t& counter) {
+  void occluded(OccludedPacket<W>& p, std::uint64_t& counter) {
     const int n = count(p.valid);
     if (n == 0) return;
     counter += n;
     if (log_) log_->occluded.push_back(p);
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    rtcOccluded16(p.valid, scene_, &ctx, &p.ray);
+    embree_occluded<W>(p.valid, scene_, &ctx, &p.ray);
   }
   RayCounts counts;
 
  private:
   static int count(const int* valid) {
     int n = 0;
-    for (int i = 0; i < kLanes; ++i) n += valid[i] != 0;
+    for (int i = 0; i < W; ++i) n += valid[i] != 0;
     return n;
   }
   RTCScene scene_;
-  TileRays* log_;
+  TileRays<W>* log_;
 };
 
 }  // namespace screwmesh::raytrace

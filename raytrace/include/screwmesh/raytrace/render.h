@@ -43,6 +43,7 @@ struct RenderStats {
   std::uint64_t camera_rays = 0;      // including the edge-detection rays
   std::uint64_t shadow_rays = 0;
   std::uint64_t occlusion_rays = 0;
+  int packet_width = 0;               // lanes of the packets traced (the device's native width)
   std::uint64_t rays() const { return camera_rays + shadow_rays + occlusion_rays; }
 };
 

@@ -8,6 +8,7 @@
 
 #include "screwmesh/geom/triangle_mesh.h"
 #include "screwmesh/geom/vec.h"
+#include "screwmesh/raytrace/device.h"
 
 namespace screwmesh::raytrace {
 
@@ -37,8 +38,9 @@ class Scene {
   // less than smooth_angle_deg are shaded smooth, sharper edges stay sharp.
   // Throws InputError("parts[i]…" / "lines[i]…") for non-finite coordinates, out-of-range
   // indices, lines with fewer than 2 points or a negative radius, colours outside [0, 1].
+  // The scene is built on `device`, whose instruction set traces it.
   explicit Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines = {},
-                 double smooth_angle_deg = 35.0);
+                 double smooth_angle_deg = 35.0, const Device& device = Device::process());
   ~Scene();
   Scene(Scene&&) noexcept;
   Scene& operator=(Scene&&) noexcept;
@@ -48,6 +50,8 @@ class Scene {
   const std::vector<Vec3>& framing_points() const;
   std::size_t triangle_count() const;
   std::size_t segment_count() const;
+  // Lanes of the ray packets its renders trace: the device's native width.
+  int packet_width() const;
 
   struct Impl;  // Embree handles and shading tables (raytrace/scene_data.h)
   const Impl& impl() const { return *impl_; }

@@ -5,6 +5,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -33,15 +34,19 @@ SurfaceMesh to_surface_mesh(const geom::TriangleMesh& m, const char* what) {
 }
 
 // Where a seam of the corefinement passes within rounding of an input vertex it leaves edges of
-// a few nanometres, needles and caps that vanish when a file stores floats. Collapse edges below
-// 1e-6 of the part's size (a hundred times float precision, far below any printer) and flip caps
-// (an angle above 179.5°); the caller checks validity after, as for any mesh.
+// a few nanometres, needles and caps that vanish when a file stores floats; where two seams pass
+// close to each other, edges under a micron that tools report as vertex pairs closer than 1 µm.
+// Collapse every edge under 1 µm (or 1e-6 of the part's size, for a part over a metre: far below
+// any printer either way) that is a tenth of its face's longest edge or less, and flip caps (an
+// angle above 179.5°); the caller checks validity after, as for any mesh.
 void remove_slivers(SurfaceMesh& sm) {
   if (sm.is_empty()) return;
   const auto box = CGAL::Polygon_mesh_processing::bbox(sm);
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin()));
-  PMP::experimental::remove_almost_degenerate_faces(sm, std::cos(179.5 * CGAL_PI / 180.0), 1e3, 1e-6 * diagonal);
+  const double micron = 1e-3;  // mm
+  PMP::experimental::remove_almost_degenerate_faces(sm, std::cos(179.5 * CGAL_PI / 180.0), 10.0,
+                                                    std::max(micron, 1e-6 * diagonal));
 }
 
 // sm's vertices and faces as they are (collect_garbage first).

@@ -1,12 +1,15 @@
-// screwmesh run [SPEC...] --out DIR [--jobs N]: the main job (CONTRACT.md), one folder per spec
-// in a batch, run in parallel with TBB.
+// screwmesh run [SPEC...] --out DIR [--jobs N] [--threads N]: the main job (CONTRACT.md), one
+// folder per spec in a batch, N specs at a time.
+#include <atomic>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
-#include <unistd.h>
+#include <optional>
+#include <thread>
+#include <vector>
 
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 
 #include "job.h"
 #include "run_progress.h"
@@ -44,6 +47,19 @@ std::vector<fs::path> batch_folders(const std::vector<std::string>& specs, const
   return dirs;
 }
 
+// Calls job(0 … count − 1), at most `concurrent` at a time, each on a thread of its own so that
+// the TBB work inside a job is not confined to that job's share of the pool.
+void run_at_most(int concurrent, std::size_t count, const std::function<void(std::size_t)>& job) {
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) job(i);
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < concurrent && std::size_t(t) < count; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+}
+
 json outcome_json(const JobOutcome& o) {
   json j = {{"spec", o.spec}, {"out", o.out.string()}, {"ok", o.exit_code == 0},
             {"outputs", o.outputs}, {"figures", o.figures}};
@@ -62,9 +78,12 @@ int run_run(const Invocation& inv) {
   std::vector<JobOutcome> outcomes(specs.size());
   {
     RunProgress progress(specs.size(), true);
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                              static_cast<std::size_t>(std::max(1, inv.jobs)));
-    tbb::parallel_for(std::size_t(0), specs.size(), [&](std::size_t i) {
+    // --threads caps the whole process; --jobs only how many specs are in flight, each of which
+    // uses every thread it can (a lone job renders on all cores).
+    std::optional<tbb::global_control> cap;
+    if (inv.threads > 0)
+      cap.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(inv.threads));
+    run_at_most(std::max(1, inv.jobs), specs.size(), [&](std::size_t i) {
       outcomes[i] = run_job(specs[i], dirs[i], [&progress, i](double f) { progress.report(i, f); });
     });
   }

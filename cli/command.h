@@ -11,7 +11,8 @@ namespace screwmesh::cli {
 struct Invocation {
   std::vector<std::string> inputs;  // FILE arguments; "-" is standard input
   std::string out_dir;              // --out DIR, where the subcommand writes files
-  int jobs = 1;                     // --jobs N, for batch runs
+  int jobs = 1;                     // --jobs N: specs of a batch run at most N at a time
+  int threads = 0;                  // --threads N: the process's TBB threads; 0: every core
 };
 
 // How a subcommand takes its arguments.

@@ -1,8 +1,11 @@
 #include "job.h"
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <sstream>
+
+#include <tbb/parallel_for.h>
 
 #include "model.h"
 #include "screwmesh/export/mesh_format.h"
@@ -11,6 +14,7 @@
 #include "screwmesh/geom/input_error.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/raytrace/figure.h"
+#include "side_by_side.h"
 #include "staging_dir.h"
 
 namespace screwmesh::cli {
@@ -24,15 +28,28 @@ struct InvalidMeshError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void require_valid(const geom::Part& part) {
+// Why the part is not a valid solid, or "" when it is.
+std::string invalidity(const geom::Part& part) {
   const mesh::MeshValidity v = mesh::check_mesh(part.mesh);
   if (v.closed && v.manifold && v.outward && !v.self_intersecting && v.volume > 0.0 && v.degenerate_faces == 0)
-    return;
+    return "";
   std::ostringstream why;
   why << "part " << part.name << ": invalid mesh (closed " << v.closed << ", manifold " << v.manifold
       << ", outward " << v.outward << ", self-intersecting " << v.self_intersecting << ", volume "
       << v.volume << ")";
-  throw InvalidMeshError(why.str());
+  return why.str();
+}
+
+// Checks every part (in parallel) and refuses the first invalid one in the model's order, so
+// that the message does not depend on which thread finished first.
+void require_valid(const Model& model) {
+  std::vector<const geom::Part*> all;
+  for (const auto* list : {&model.parts, &model.assembly})
+    for (const geom::Part& p : *list) all.push_back(&p);
+  std::vector<std::string> why(all.size());
+  tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) { why[i] = invalidity(*all[i]); });
+  for (const std::string& w : why)
+    if (!w.empty()) throw InvalidMeshError(w);
 }
 
 std::vector<io::MeshFormat> formats_of(const RunSpec& spec) {
@@ -49,8 +66,7 @@ json output_row(const fs::path& root, const fs::path& path, const std::string& p
 
 // Every solid checked, then written in every format; rows for the manifest.
 json export_stage(const RunSpec& spec, const Model& model, const fs::path& root) {
-  for (const geom::Part& p : model.parts) require_valid(p);
-  for (const geom::Part& p : model.assembly) require_valid(p);
+  require_valid(model);
   const auto formats = formats_of(spec);
   io::AtomicOutput out;
   json rows = json::array();
@@ -144,16 +160,24 @@ JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir, con
   JobOutcome o{spec_path, out_dir, 0, "", 0, 0};
   const RunSpec spec = parse_run_spec(read_json_input(spec_path));
   const double steps = 2.0 + double(spec.figures.size());
-  double done = 0.0;
+  std::atomic<int> done{0};  // the export and figure stages step from two threads
   const auto step = [&] {
-    if (progress) progress(++done / steps);
+    const int d = ++done;
+    if (progress) progress(d / steps);
   };
   const Model model = build_model(spec);
   step();
   StagingDir staging(out_dir);
-  json outputs = export_stage(spec, model, staging.root());
-  step();
-  const json manifest = {{"outputs", std::move(outputs)}, {"figures", figure_stage(spec, model, staging.root(), step)}};
+  // The files and the figures at once: each stage is parallel inside, and side by side they
+  // keep both cores busy through each other's serial parts.
+  json outputs, figures;
+  side_by_side(
+      [&] {
+        outputs = export_stage(spec, model, staging.root());
+        step();
+      },
+      [&] { figures = figure_stage(spec, model, staging.root(), step); });
+  const json manifest = {{"outputs", std::move(outputs)}, {"figures", std::move(figures)}};
   staging.write_text("report.json", model.report.dump(2) + "\n");
   staging.write_text("manifest.json", manifest.dump(2) + "\n");
   staging.commit();

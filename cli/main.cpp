@@ -38,7 +38,10 @@ int main(int argc, char** argv) {
     if (c.arity == Arity::optional_inputs) opt->expected(0, -1);
     if (c.writes_files) {
       b->sub->add_option("--out", b->inv.out_dir, "output directory")->required();
-      b->sub->add_option("--jobs", b->inv.jobs, "parallel jobs")->check(CLI::PositiveNumber);
+      b->sub->add_option("--jobs", b->inv.jobs, "specs of a batch run at once (default 1)")
+          ->check(CLI::Range(1, 1024));
+      b->sub->add_option("--threads", b->inv.threads, "threads in all (default: every core)")
+          ->check(CLI::Range(1, 1024));
     }
     bound.push_back(std::move(b));
   }

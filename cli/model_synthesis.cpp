@@ -14,6 +14,7 @@
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 #include "screwmesh/mesh/tetrahedron_solid.h"
 #include "screwmesh/raytrace/perez_gracia_figures.h"
+#include "side_by_side.h"
 #include "subcommands.h"
 
 namespace screwmesh::cli {
@@ -137,24 +138,32 @@ Model build_synthesis_model(const RunSpec& spec) {
   const bool want_links = std::count(spec.solids.begin(), spec.solids.end(), "links") ||
                           std::count(spec.solids.begin(), spec.solids.end(), "assembly") ||
                           figures_need_links(spec);
-  const mesh::BennettLinkParts links = want_links ? mesh::bennett_link_parts(pose.axes, lo) : mesh::BennettLinkParts{};
   double angle_deg = std::isnan(spec.assembly_angle_deg) ? 0.0 : spec.assembly_angle_deg;
+  mesh::BennettLinkParts links;
   json sweep;
-  if (want_links) {
-    double middle = angle_deg;
-    sweep = collision_report(links, linkage, middle);
-    if (std::isnan(spec.assembly_angle_deg)) angle_deg = middle;
-  }
+  geom::TriangleMesh cylindroid_solid;
+  // The links with their collision sweep, and the cylindroid's solid: independent, so side by side.
+  side_by_side(
+      [&] {
+        if (!want_links) return;
+        links = mesh::bennett_link_parts(pose.axes, lo);
+        double middle = angle_deg;
+        sweep = collision_report(links, linkage, middle);
+        if (std::isnan(spec.assembly_angle_deg)) angle_deg = middle;
+      },
+      [&] {
+        if (!std::count(spec.solids.begin(), spec.solids.end(), "cylindroid")) return;
+        mesh::SolidOptions o;
+        o.thickness = spec.thickness_mm;
+        o.chordal_error = spec.chordal_error_mm;
+        cylindroid_solid = mesh::conoid_solid(surface, mesh::cylindroid_nodal_line(surface.frame), o);
+      });
   const geom::BennettPose assembled = linkage.at(linkage.reference_angle + angle_deg * kDeg);
   const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<geom::TriangleMesh, 4>{};
   const double rod = std::max(0.012 * k * std::max(unit.a, unit.b), 0.6);
   for (const std::string& solid : spec.solids) {
     if (solid == "cylindroid") {
-      mesh::SolidOptions o;
-      o.thickness = spec.thickness_mm;
-      o.chordal_error = spec.chordal_error_mm;
-      m.parts.push_back({"cylindroid", mesh::conoid_solid(surface, mesh::cylindroid_nodal_line(surface.frame), o),
-                         kSurfaceColor});
+      m.parts.push_back({"cylindroid", cylindroid_solid, kSurfaceColor});
     } else if (solid == "tetrahedron") {
       m.parts.push_back({"tetrahedron", mesh::tetrahedron_solid(pose.feet), kTetraColor});
     } else if (solid == "tetrahedron-frame") {

@@ -10,6 +10,7 @@ find_library(LIB3MF_LIBRARY NAMES 3MF lib3MF REQUIRED)
 # pkg-config, not find_package: Debian's libzip CMake config requires the zipcmp tools to be installed.
 # import_mesh reads a 3MF package's unit with it too. GLOBAL: the export tests edit packages with it.
 find_package(PkgConfig REQUIRED)
+find_package(TBB REQUIRED)  # the files of a run are written in parallel (write_part_files)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip>=1.7)
 add_library(screwmesh_lib3mf INTERFACE)
 target_include_directories(screwmesh_lib3mf SYSTEM INTERFACE ${LIB3MF_INCLUDE_DIR})
@@ -22,7 +23,7 @@ target_include_directories(screwmesh_export PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(screwmesh_export PUBLIC screwmesh_geom
-  PRIVATE assimp::assimp screwmesh_lib3mf PkgConfig::LIBZIP screwmesh_warnings)
+  PRIVATE assimp::assimp screwmesh_lib3mf PkgConfig::LIBZIP TBB::tbb screwmesh_warnings)
 # sqrt never sets errno on a sum of squares; without this flag GCC keeps a scalar errno check in
 # the facet-normal loop and cannot vectorise it (bench_export: the writer's CPU time).
 set_source_files_properties(write_stl_binary.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -15,6 +15,7 @@ AtomicOutput::~AtomicOutput() {
 }
 
 fs::path AtomicOutput::temporary_for(const fs::path& final_path) {
+  const std::lock_guard lock(mutex_);
   for (const auto& [tmp, fin] : files_)
     if (fin == final_path) return tmp;
   static std::atomic<unsigned> counter{0};

@@ -3,6 +3,8 @@
 #include <cctype>
 #include <set>
 
+#include <tbb/parallel_for.h>
+
 #include "screwmesh/export/export_error.h"
 #include "screwmesh/export/write_mesh.h"
 
@@ -21,18 +23,28 @@ std::string file_name(const std::string& stem, MeshFormat f) {
 std::vector<WrittenFile> write_part_files(std::span<const geom::Part> parts, const std::filesystem::path& dir,
                                           std::span<const MeshFormat> formats, const std::string& assembly_name,
                                           AtomicOutput& out) {
-  std::vector<WrittenFile> written;
-  std::set<std::string> names;
-  auto write = [&](std::span<const geom::Part> scene, const std::string& name, MeshFormat f) {
-    const std::string file = file_name(name, f);
-    if (!names.insert(file).second) throw ExportError((dir / file).string() + ": two outputs share this name");
-    const std::size_t triangles = write_mesh(scene, dir / file, f, out);
-    written.push_back({dir / file, name, f, triangles});
+  struct Job {
+    std::span<const geom::Part> scene;
+    WrittenFile file;
   };
+  std::vector<Job> jobs;
+  std::set<std::string> names;
   for (const MeshFormat f : formats) {
-    for (const geom::Part& part : parts) write(std::span(&part, 1), part.name, f);
-    if (!assembly_name.empty()) write(parts, assembly_name, f);
+    const auto add = [&](std::span<const geom::Part> scene, const std::string& name) {
+      const std::string file = file_name(name, f);
+      if (!names.insert(file).second) throw ExportError((dir / file).string() + ": two outputs share this name");
+      jobs.push_back({scene, {dir / file, name, f, 0}});
+    };
+    for (const geom::Part& part : parts) add(std::span(&part, 1), part.name);
+    if (!assembly_name.empty()) add(parts, assembly_name);
   }
+  // Every file on its own: in parallel, each to its own temporary; the list keeps its order.
+  tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t i) {
+    Job& j = jobs[i];
+    j.file.triangles = write_mesh(j.scene, j.file.path, j.file.format, out);
+  });
+  std::vector<WrittenFile> written;
+  for (Job& j : jobs) written.push_back(std::move(j.file));
   return written;
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <tbb/parallel_for.h>
+
 #include "cgal_queries.h"
 
 namespace screwmesh::mesh {
@@ -18,11 +20,13 @@ ThetaSweep collision_free_theta(const BennettLinkParts& parts, const JointAxesAt
   const bool full = std::abs(end - begin - 2 * M_PI) < 1e-12;
   const int n = samples;  // on a full turn the sample at `end` would repeat the one at `begin`
   const double step = full ? (end - begin) / n : (end - begin) / (n - 1);
-  for (int k = 0; k < n; ++k) {
-    const double theta = begin + k * step;
-    sweep.theta.push_back(theta);
-    sweep.collision_free.push_back(colliding_links(posed_links(parts, axes_at(theta))).empty());
-  }
+  for (int k = 0; k < n; ++k) sweep.theta.push_back(begin + k * step);
+  // The samples are independent: in parallel, each into its own slot (axes_at must allow that).
+  sweep.collision_free.assign(std::size_t(n), 0);
+  tbb::parallel_for(0, n, [&](int k) {
+    const auto at = std::size_t(k);
+    sweep.collision_free[at] = colliding_links(posed_links(parts, axes_at(sweep.theta[at]))).empty();
+  });
   // Maximal runs of free samples.
   std::vector<std::array<int, 2>> runs;
   for (int k = 0; k < n;) {

@@ -3,6 +3,7 @@
 // place together by commit(), so that a failed write leaves neither a partial file nor a stray
 // temporary (rename within one directory is atomic on POSIX file systems).
 #include <filesystem>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -17,7 +18,7 @@ class AtomicOutput {
   ~AtomicOutput();
 
   // A fresh temporary path in final_path's directory (".NAME.tmp-PID-N"), renamed to final_path
-  // on commit(). Asking twice for the same final path gives the same temporary.
+  // on commit(). Asking twice for the same final path gives the same temporary. Any thread.
   std::filesystem::path temporary_for(const std::filesystem::path& final_path);
 
   // Renames every temporary onto its final path, in the order they were asked for. When one
@@ -27,6 +28,7 @@ class AtomicOutput {
 
  private:
   void discard() noexcept;
+  std::mutex mutex_;  // writers in parallel ask for temporaries (write_part_files)
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;  // (temporary, final)
   bool committed_ = false;
 };

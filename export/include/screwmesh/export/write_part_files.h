@@ -25,6 +25,7 @@ std::string file_name(const std::string& stem, MeshFormat f);
 
 // Writes each part alone to dir/file_name(part.name, f) and, when assembly_name is not empty, all
 // parts together to dir/file_name(assembly_name, f), for every f in formats (write_mesh).
+// The files are written in parallel (TBB); the list is in the order above whatever the threads.
 // Staged in `out`: nothing appears until out.commit(). Throws ExportError (also when two files
 // would get the same name).
 std::vector<WrittenFile> write_part_files(std::span<const geom::Part> parts, const std::filesystem::path& dir,

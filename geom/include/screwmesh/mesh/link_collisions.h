@@ -14,7 +14,8 @@ namespace screwmesh::mesh {
 // collides with everything).
 std::vector<std::array<int, 2>> colliding_links(const std::array<geom::TriangleMesh, 4>& links);
 
-// The joint axes (world, input unit) of the linkage at input angle θ (radians).
+// The joint axes (world, input unit) of the linkage at input angle θ (radians); called from
+// several threads at once.
 using JointAxesAt = std::function<std::array<geom::Line, 4>(double theta)>;
 
 struct ThetaSweep {

@@ -36,6 +36,11 @@ if(SCREWMESH_BUILD_FUZZ)
 endif()
 # The export suite also reads 3MF with lib3mf, the 3MF consortium's library, independently of
 # the assimp reader under test, and edits 3MF packages (their unit) with libzip.
+# It reads files with assimp directly too (topology as an importer sees it, without welding).
+if(TARGET export_tests)
+  find_package(assimp 5.2 REQUIRED)
+  target_link_libraries(export_tests PRIVATE assimp::assimp)
+endif()
 if(TARGET export_tests AND TARGET screwmesh_lib3mf)
   target_link_libraries(export_tests PRIVATE screwmesh_lib3mf PkgConfig::LIBZIP)
 endif()

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "cli_runner.h"
+#include "run_samples.h"
 #include "scratch_dir.h"
 
 namespace screwmesh::test {
@@ -30,14 +31,6 @@ void expect_same_tree(const fs::path& a, const fs::path& b) {
   for (const auto& [name, bytes] : tb) names_b.push_back(name);
   ASSERT_EQ(names_a, names_b) << a << " and " << b << " hold different files";
   for (const auto& [name, bytes] : ta) EXPECT_TRUE(bytes == tb.at(name)) << name << " differs: " << a << " / " << b;
-}
-
-std::vector<fs::path> run_samples() {
-  std::vector<fs::path> out = {fs::path(SCREWMESH_SOURCE_DIR) / "samples" / "default.json"};
-  for (const auto& e : fs::directory_iterator(fs::path(SCREWMESH_SOURCE_DIR) / "samples"))
-    if (e.path().filename().string().starts_with("run_")) out.push_back(e.path());
-  std::sort(out.begin() + 1, out.end());
-  return out;
 }
 
 class RunSameBytes : public ScratchDir {};

@@ -10,19 +10,12 @@
 #include "admesh_report.h"
 #include "export_fixture.h"
 #include "gltf_validator.h"
+#include "run_samples.h"
 
 namespace screwmesh::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<fs::path> run_samples() {
-  std::vector<fs::path> out = {fs::path(SCREWMESH_SOURCE_DIR) / "samples" / "default.json"};
-  for (const auto& e : fs::directory_iterator(fs::path(SCREWMESH_SOURCE_DIR) / "samples"))
-    if (e.path().filename().string().starts_with("run_")) out.push_back(e.path());
-  std::sort(out.begin() + 1, out.end());
-  return out;
-}
 
 // Runs `screwmesh run` on the sample without its figures (the meshes do not depend on them) into out.
 void run_without_figures(const fs::path& sample, const fs::path& work, const fs::path& out) {

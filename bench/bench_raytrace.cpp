@@ -1,14 +1,19 @@
-// The renderer: rays per second on 2 threads, a 1920×1080 figure (4 samples a pixel, shadows,
+// The renderer, once per instruction set this CPU has (sse4.2: 4-wide packets, avx and avx2: 8,
+// avx512: 16): rays per second on 2 threads, a 1920×1080 figure (4 samples a pixel, shadows,
 // ambient occlusion, lines), and the ratio of a whole render's time to the time Embree's
-// traversal alone takes on the same rays (the same rtcIntersect16/rtcOccluded16 calls, replayed
-// from a log without shading).
+// traversal alone takes on the same rays (the same rtcIntersect/rtcOccluded calls of the
+// device's width, replayed from a log without shading).
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "ray_log.h"
+#include "screwmesh/raytrace/device.h"
 #include "screwmesh/raytrace/figure.h"
 #include "simple_meshes.h"
 
@@ -52,9 +57,28 @@ Figure bench_figure(int width, int height) {
   return f;
 }
 
+const char* const kIsas[] = {"sse4.2", "avx", "avx2", "avx512"};
+
+// The device of the benchmark's ISA argument, or none (the run is skipped) where the CPU lacks it.
+std::optional<Device> isa_device(benchmark::State& state) {
+  const char* isa = kIsas[state.range(2)];
+  state.SetLabel(isa);
+  if (!cpu_has_isa(isa)) {
+    state.SkipWithError((std::string("this CPU has no ") + isa).c_str());
+    return std::nullopt;
+  }
+  return Device(std::string("isa=") + isa);
+}
+
+void isa_args(benchmark::internal::Benchmark* b, int width, int height) {
+  for (int isa = 0; isa < 4; ++isa) b->Args({width, height, isa});
+}
+
 void BM_RenderFigure(benchmark::State& state) {
+  const auto device = isa_device(state);
+  if (!device) return;
   const Figure f = bench_figure(int(state.range(0)), int(state.range(1)));
-  const Scene scene(f.parts, f.lines);
+  const Scene scene(f.parts, f.lines, 35.0, *device);
   const Camera camera = frame_figure(f);
   RenderStats stats;
   double seconds = 0, rays = 0, cpu = 0;
@@ -70,13 +94,15 @@ void BM_RenderFigure(benchmark::State& state) {
   state.counters["cpu_s/frame"] = cpu / double(state.iterations());
   state.counters["rays/px"] = double(stats.rays()) / (f.options.width * f.options.height);
 }
-BENCHMARK(BM_RenderFigure)->Args({1920, 1080})->UseManualTime()->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_RenderFigure)->Apply([](auto* b) { isa_args(b, 1920, 1080); })->UseManualTime()->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
 // Whole render ÷ traversal alone on the rays that render traced.
 void BM_RenderOverTraversal(benchmark::State& state) {
+  const auto device = isa_device(state);
+  if (!device) return;
   const Figure f = bench_figure(int(state.range(0)), int(state.range(1)));
-  const Scene scene(f.parts, f.lines);
+  const Scene scene(f.parts, f.lines, 35.0, *device);
   const Camera camera = frame_figure(f);
   RayLog log;
   RenderOptions logged = f.options;
@@ -95,7 +121,7 @@ void BM_RenderOverTraversal(benchmark::State& state) {
   state.counters["traversal Mrays/s"] = double(log.rays()) * double(state.iterations()) / traverse_s / 1e6;
   state.counters["render Mrays/s"] = double(stats.rays()) * double(state.iterations()) / render_s / 1e6;
 }
-BENCHMARK(BM_RenderOverTraversal)->Args({960, 540})->UseManualTime()->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_RenderOverTraversal)->Apply([](auto* b) { isa_args(b, 960, 540); })->UseManualTime()->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
 }  // namespace

@@ -13,3 +13,6 @@ target_include_directories(screwmesh_raytrace PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(screwmesh_raytrace PUBLIC screwmesh_geom
   PRIVATE embree TBB::tbb PNG::PNG screwmesh_warnings)
+# sqrt never sees a negative argument in the shading: without errno, GCC emits a bare sqrtss
+# instead of a compare and a call around every one.
+set_source_files_properties(integrator.cpp edges.cpp render.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -24,7 +24,6 @@ inline void orthonormal_basis(Vec3f n, Vec3f& t1, Vec3f& t2) {
   t2 = {b, sign + n.y * n.y * a, -n.y};
 }
 
-constexpr float kTwoPi = 6.2831853f;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Shading weights of the look: ambient (sky, occluded) and key (direct, shadowed).
@@ -37,6 +36,21 @@ constexpr float kOcclusionFloor = 0.3f;
 inline float shininess_lobe(float x) {
   const float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
   return x16 * x16 * x16;
+}
+
+// (cos 2πv, sin 2πv) for v in [0, 1), to 4e-7: the sampled directions need no more, and this
+// is the same arithmetic on every CPU (libm's sincosf takes another path on FMA machines) at a
+// fraction of its cost. Quarter turns are exact; the rest is |x| ≤ π/4 by Taylor to x⁷ / x⁸.
+inline void unit_circle(float v, float& c, float& s) {
+  // k by truncation (q + ½ ≥ 0), the quarter turn by table: no floor call, no branch to mispredict.
+  static constexpr float kCos[4] = {1, 0, -1, 0}, kSin[4] = {0, 1, 0, -1};
+  const float q = 4.0f * v;
+  const int k = int(q + 0.5f);
+  const float x = (q - float(k)) * 1.57079633f, x2 = x * x;
+  const float sx = x * (1.0f - x2 * (1.0f / 6 - x2 * (1.0f / 120 - x2 * (1.0f / 5040))));
+  const float cx = 1.0f - x2 * (0.5f - x2 * (1.0f / 24 - x2 * (1.0f / 720 - x2 * (1.0f / 40320))));
+  c = kCos[k & 3] * cx - kSin[k & 3] * sx;
+  s = kSin[k & 3] * cx + kCos[k & 3] * sx;
 }
 
 template <int W>
@@ -92,9 +106,10 @@ void Integrator::surface(const IntersectPacket<W>& camera, const PixelSampler* s
 
     // A direction in the key light's cone (uniform on the disc of its tangent plane).
     const Sample2 ls = samplers[i].get(index, 1);
-    const float r = light_tan_ * std::sqrt(ls.u), phi = kTwoPi * ls.v;
-    const Vec3f l = normalize(light_ + (r * std::cos(phi)) * light_t1_ +
-                              (r * std::sin(phi)) * light_t2_);
+    const float r = light_tan_ * std::sqrt(ls.u);
+    float cphi, sphi;
+    unit_circle(ls.v, cphi, sphi);
+    const Vec3f l = normalize(light_ + (r * cphi) * light_t1_ + (r * sphi) * light_t2_);
     const float ndotl = dot(n, l);
     s.key[i] = ndotl > 0 && dot(ng, l) > 0 ? ndotl : 0.0f;
     const Vec3f h = normalize(l + -dir);  // Blinn-Phong half vector
@@ -111,18 +126,24 @@ void Integrator::ambient(Tracer<W>& tracer, const SurfaceLanes<W>& s, const Pixe
                          std::uint32_t index, float* unoccluded) const {
   const int n_ao = options_.ao_samples;
   for (int i = 0; i < W; ++i) unoccluded[i] = n_ao > 0 ? 0.0f : 1.0f;
+  if (n_ao == 0) return;
+  Vec3f t1[W], t2[W];  // a frame about each shading normal, for all its occlusion rays
+  for (int i = 0; i < W; ++i)
+    if (s.hit[i]) orthonormal_basis(s.normal[i], t1[i], t2[i]);
   for (int k = 0; k < n_ao; ++k) {
     OccludedPacket<W> ao;
-    clear(ao);
     for (int i = 0; i < W; ++i) {
-      if (!s.hit[i]) continue;
+      if (!s.hit[i]) {
+        ao.valid[i] = 0;
+        set_inactive<W>(ao.ray, i);
+        continue;
+      }
       // Cosine-weighted direction about the shading normal (Malley's method).
       const Sample2 u = samplers[i].get(index * std::uint32_t(n_ao) + std::uint32_t(k), 2);
-      const float r = std::sqrt(u.u), phi = kTwoPi * u.v;
-      Vec3f t1, t2;
-      orthonormal_basis(s.normal[i], t1, t2);
-      const Vec3f d = (r * std::cos(phi)) * t1 + (r * std::sin(phi)) * t2 +
-                      std::sqrt(std::max(0.0f, 1.0f - u.u)) * s.normal[i];
+      const float r = std::sqrt(u.u);
+      float cphi, sphi;
+      unit_circle(u.v, cphi, sphi);
+      const Vec3f d = (r * cphi) * t1[i] + (r * sphi) * t2[i] + std::sqrt(std::max(0.0f, 1.0f - u.u)) * s.normal[i];
       ao.valid[i] = -1;
       set_ray<W>(ao.ray, i, s.position[i], d, ao_distance_);
     }

@@ -22,30 +22,23 @@ struct Vec3f {
 // names the triangle hit; measuring the hit here, in the same arithmetic whatever Embree's
 // instruction set, makes the picture a function of which triangle is hit only: Embree's own t,
 // u, v and Ng round differently with and without FMA, enough to flip a line or shadow sample.
+// One division: the triangle's plane and barycentric gradients are tabled (SceneObject::planes).
 struct TriangleHit {
   Vec3f p, ng;
   float u, v;
 };
 inline TriangleHit measure_hit(const SceneObject& o, unsigned prim, Vec3f org, Vec3f dir, float t_embree) {
-  const std::uint32_t* t = &o.indices[3 * prim];
-  const float* a = &o.positions[3 * t[0]];
-  const float* b = &o.positions[3 * t[1]];
-  const float* c = &o.positions[3 * t[2]];
-  const Vec3f e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const auto dot = [](Vec3f x, Vec3f y) { return x.x * y.x + x.y * y.y + x.z * y.z; };
-  const Vec3f n{e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x};
-  const float denom = dot(n, dir);
-  const Vec3f ao{a[0] - org.x, a[1] - org.y, a[2] - org.z};
-  const float tt = denom != 0.0f ? dot(n, ao) / denom : t_embree;  // edge-on: Embree's word
+  const float* f = &o.planes[12 * prim];  // a, unit normal, ∇u, ∇v
+  const Vec3f ng{f[3], f[4], f[5]};
+  const float denom = ng.x * dir.x + ng.y * dir.y + ng.z * dir.z;
+  const float ao = ng.x * (f[0] - org.x) + ng.y * (f[1] - org.y) + ng.z * (f[2] - org.z);
+  const float tt = denom != 0.0f ? ao / denom : t_embree;  // edge-on: Embree's word
   TriangleHit h;
   h.p = {org.x + tt * dir.x, org.y + tt * dir.y, org.z + tt * dir.z};
-  const Vec3f ap{h.p.x - a[0], h.p.y - a[1], h.p.z - a[2]};
-  const float d00 = dot(e1, e1), d01 = dot(e1, e2), d11 = dot(e2, e2);
-  const float d20 = dot(ap, e1), d21 = dot(ap, e2), det = d00 * d11 - d01 * d01;
-  h.u = det != 0.0f ? std::clamp((d11 * d20 - d01 * d21) / det, 0.0f, 1.0f) : 0.0f;
-  h.v = det != 0.0f ? std::clamp((d00 * d21 - d01 * d20) / det, 0.0f, 1.0f - h.u) : 0.0f;
-  const float len = std::sqrt(dot(n, n));
-  h.ng = len > 0 ? Vec3f{n.x / len, n.y / len, n.z / len} : Vec3f{0, 0, 1};
+  const Vec3f ap{h.p.x - f[0], h.p.y - f[1], h.p.z - f[2]};
+  h.u = std::clamp(ap.x * f[6] + ap.y * f[7] + ap.z * f[8], 0.0f, 1.0f);
+  h.v = std::clamp(ap.x * f[9] + ap.y * f[10] + ap.z * f[11], 0.0f, 1.0f - h.u);
+  h.ng = ng;
   return h;
 }
 

@@ -95,8 +95,29 @@ void validate_line(const Polyline& line, std::size_t i) {
   check_color(line.color, field + ".color");
 }
 
+// measure_hit's table (SceneObject::planes), in double then rounded once. A degenerate triangle
+// gets +z and zero gradients: Embree does not report hits on it anyway.
+std::vector<float> triangle_planes(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices) {
+  std::vector<float> planes;
+  planes.reserve(indices.size() * 4);
+  const auto corner = [&](std::uint32_t i) { return Vec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]); };
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const Vec3 a = corner(indices[t]), e1 = corner(indices[t + 1]) - a, e2 = corner(indices[t + 2]) - a;
+    const Vec3 n = e1.cross(e2);
+    const double d00 = e1.dot(e1), d01 = e1.dot(e2), d11 = e2.dot(e2), det = d00 * d11 - d01 * d01;
+    const bool flat = !(n.norm() > 0 && det > 0);
+    const Vec3 unit = flat ? Vec3::UnitZ() : Vec3(n.normalized());
+    const Vec3 gu = flat ? Vec3::Zero() : Vec3((d11 * e1 - d01 * e2) / det);
+    const Vec3 gv = flat ? Vec3::Zero() : Vec3((d00 * e2 - d01 * e1) / det);
+    for (const Vec3* v : {&a, &unit, &gu, &gv})
+      for (int j = 0; j < 3; ++j) planes.push_back(float((*v)[j]));
+  }
+  return planes;
+}
+
 // The object's triangles (its own positions and indices) as Embree geometry geomID = its index.
 void attach(Scene::Impl& s, SceneObject o) {
+  o.planes = triangle_planes(o.positions, o.indices);
   RTCGeometry g = rtcNewGeometry(s.device.impl().handle, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
       g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), o.positions.size() / 3));

@@ -26,6 +26,9 @@ struct SceneObject {
   bool is_tubes = false;
   std::vector<float> positions;               // 3 floats a vertex, as Embree has them
   std::vector<std::uint32_t> indices;         // 3 a triangle
+  // 12 floats a triangle for measure_hit: its first corner a, unit normal n, and the gradients
+  // of the barycentrics (u = ∇u · (p − a), v = ∇v · (p − a) on its plane).
+  std::vector<float> planes;
   float color[3] = {0.7f, 0.7f, 0.7f};        // parts
   std::vector<float> corner_normals;          // parts: 9 floats a triangle, unit, outward
   // Tubes: each triangle approximates a segment (a cylinder about two points, or a ball about

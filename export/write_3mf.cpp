@@ -48,10 +48,11 @@ std::string object_content(const geom::Part& part, const std::vector<MODELMESHVE
   return bytes;
 }
 
-// Writes the package `zipped` (as lib3mf made it) to path with libzip, entry by entry. lib3mf 1.8
-// gives every entry a ZIP64 extra field, which the unzip inside assimp 5.2 cannot open ("Filestream
-// is nullptr": the file would not re-import); libzip writes ZIP64 only for entries that need it.
-void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path) {
+// Writes the package `zipped` (as lib3mf made it) to path with libzip, entry by entry; errors
+// name `shown`. lib3mf 1.8 gives every entry a ZIP64 extra field, which the unzip inside assimp
+// 5.2 cannot open ("Filestream is nullptr": the file would not re-import); libzip writes ZIP64
+// only for entries that need it.
+void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path, const std::filesystem::path& shown) {
   zip_error_t error;
   zip_error_init(&error);
   zip_source_t* source = zip_source_buffer_create(zipped.data(), zipped.size(), 0, &error);
@@ -69,12 +70,12 @@ void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path) {
     zip_error_init_with_code(&error, code);
     const std::string why = zip_error_strerror(&error);
     zip_error_fini(&error);
-    throw ExportError(path.string() + ": " + why);
+    throw ExportError(shown.string() + ": " + why);
   }
   auto fail = [&](const std::string& why) {
     zip_discard(out);
     zip_close(in);
-    throw ExportError(path.string() + ": " + why);
+    throw ExportError(shown.string() + ": " + why);
   };
   std::vector<std::string> contents;  // libzip reads the buffers at zip_close
   const zip_int64_t n = zip_get_num_entries(in, 0);
@@ -101,14 +102,15 @@ void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path) {
     const std::string why = zip_strerror(out);
     zip_discard(out);
     zip_close(in);
-    throw ExportError(path.string() + ": " + why);
+    throw ExportError(shown.string() + ": " + why);
   }
   zip_close(in);
 }
 
 }  // namespace
 
-void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& path) {
+void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& path,
+               const std::filesystem::path& shown) {
   Handle model;
   check(lib3mf_createmodel(&model.p), nullptr, "creating the model");
   check(lib3mf_model_setunit(model.p, MODELUNIT_MILLIMETER), model.p, "setting the unit");
@@ -162,7 +164,7 @@ void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& p
   check(lib3mf_writer_getstreamsize(writer.p, &size), writer.p, "sizing the package");
   std::vector<BYTE> zipped(size);
   check(lib3mf_writer_writetobuffer(writer.p, zipped.data(), size), writer.p, "writing the package");
-  rezip(zipped, path);
+  rezip(zipped, path, shown);
 }
 
 }  // namespace screwmesh::io

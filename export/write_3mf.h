@@ -11,7 +11,8 @@ namespace screwmesh::io {
 
 // Writes parts (already through remove_degenerate_triangles) to path: unit millimetre, one named
 // mesh object per part with a base material of the part's colour, one build item per object.
-// Throws ExportError.
-void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& path);
+// Throws ExportError naming `shown` (the final path; path may be its temporary).
+void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& path,
+               const std::filesystem::path& shown);
 
 }  // namespace screwmesh::io

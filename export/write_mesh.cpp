@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include <assimp/DefaultIOSystem.h>
 #include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
 
 #include "assimp_scene.h"
 #include "screwmesh/export/export_error.h"
 #include "screwmesh/export/remove_degenerate_triangles.h"
+#include "staging_io_system.h"
 #include "write_3mf.h"
 #include "write_glb.h"
 #include "write_ply.h"
@@ -20,22 +20,6 @@
 
 namespace screwmesh::io {
 namespace {
-
-// Sends every file an assimp writer opens for writing (OBJ opens two) to its temporary name, so
-// that a writer that fails half-way leaves only temporaries, which `out` removes.
-class StagingIOSystem : public Assimp::DefaultIOSystem {
- public:
-  explicit StagingIOSystem(AtomicOutput& out) : out_(out) {}
-  Assimp::IOStream* Open(const char* file, const char* mode) override {
-    const std::string m = mode ? mode : "rb";
-    if (m.find('w') == std::string::npos && m.find('a') == std::string::npos)
-      return DefaultIOSystem::Open(file, mode);
-    return DefaultIOSystem::Open(out_.temporary_for(file).c_str(), mode);
-  }
-
- private:
-  AtomicOutput& out_;
-};
 
 // Refuses a scene no file can name: no parts, a part without a name, two of one name, a
 // colour that is not finite.
@@ -78,9 +62,12 @@ std::string root_name(std::span<const geom::Part> parts, const std::filesystem::
 // OBJ + MTL through assimp (the only format still written by it).
 void write_obj(std::span<const geom::Part> parts, const std::filesystem::path& path, AtomicOutput& out) {
   const auto scene = make_assimp_scene(parts, root_name(parts, path), file_units_per_millimetre(MeshFormat::obj));
+  std::string failure;  // declared before the exporter: its streams report here as they close
   Assimp::Exporter exporter;
-  exporter.SetIOHandler(new StagingIOSystem(out));  // the exporter owns and deletes it
-  if (exporter.Export(scene.get(), "obj", path.string()) != AI_SUCCESS)
+  exporter.SetIOHandler(new StagingIOSystem(out, failure));  // the exporter owns and deletes it
+  const bool exported = exporter.Export(scene.get(), "obj", path.string()) == AI_SUCCESS;
+  if (!failure.empty()) throw ExportError(failure);
+  if (!exported)
     throw ExportError(path.string() + ": " +
                       (*exporter.GetErrorString() ? exporter.GetErrorString() : "assimp failed without a message"));
 }
@@ -99,7 +86,7 @@ std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem:
   std::vector<geom::Part> copies;
   const std::span<const geom::Part> ready = prepared(parts, copies);
   switch (f) {
-    case MeshFormat::threemf: write_3mf(ready, out.temporary_for(path)); break;
+    case MeshFormat::threemf: write_3mf(ready, out.temporary_for(path), path); break;
     case MeshFormat::ply: write_ply(ready, out.temporary_for(path), path); break;
     case MeshFormat::glb: write_glb(ready, root_name(ready, path), out.temporary_for(path), path); break;
     default: write_obj(ready, path, out); break;

@@ -1,7 +1,11 @@
 #include "job.h"
 
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
 #include <functional>
 #include <sstream>
 
@@ -15,7 +19,6 @@
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/raytrace/figure.h"
 #include "side_by_side.h"
-#include "staging_dir.h"
 
 namespace screwmesh::cli {
 
@@ -155,6 +158,15 @@ json figure_stage(const RunSpec& spec, const Model& model, const fs::path& root,
   return rows;
 }
 
+// Writes text to path; every byte written, flushed and closed before it counts (a full disk or
+// the file size limit is an error naming the file).
+void write_text(const fs::path& path, const std::string& text) {
+  std::unique_ptr<std::FILE, decltype(&std::fclose)> out(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!out || std::fwrite(text.data(), 1, text.size(), out.get()) != text.size() || std::fflush(out.get()) != 0)
+    throw std::runtime_error(path.string() + ": " + std::strerror(errno));
+  if (std::fclose(out.release()) != 0) throw std::runtime_error(path.string() + ": " + std::strerror(errno));
+}
+
 // spec → model → files, all staged; the manifest lists what was written (CONTRACT.md).
 JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir, const JobProgress& progress) {
   JobOutcome o{spec_path, out_dir, 0, "", 0, 0};
@@ -167,20 +179,19 @@ JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir, con
   };
   const Model model = build_model(spec);
   step();
-  StagingDir staging(out_dir);
+  fs::create_directories(out_dir);
   // The files and the figures at once: each stage is parallel inside, and side by side they
   // keep both cores busy through each other's serial parts.
   json outputs, figures;
   side_by_side(
       [&] {
-        outputs = export_stage(spec, model, staging.root());
+        outputs = export_stage(spec, model, out_dir);
         step();
       },
-      [&] { figures = figure_stage(spec, model, staging.root(), step); });
+      [&] { figures = figure_stage(spec, model, out_dir, step); });
   const json manifest = {{"outputs", std::move(outputs)}, {"figures", std::move(figures)}};
-  staging.write_text("report.json", model.report.dump(2) + "\n");
-  staging.write_text("manifest.json", manifest.dump(2) + "\n");
-  staging.commit();
+  write_text(out_dir / "report.json", model.report.dump(2) + "\n");
+  write_text(out_dir / "manifest.json", manifest.dump(2) + "\n");
   o.outputs = manifest["outputs"].size();
   o.figures = manifest["figures"].size();
   return o;

@@ -1,5 +1,5 @@
 #pragma once
-// One job of `screwmesh run`: a spec in, every output of it staged and committed into a folder.
+// One job of `screwmesh run`: a spec in, every output of it written into a (staging) folder.
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -20,8 +20,9 @@ struct JobOutcome {
 // The fraction (0…1) of a job's steps done — geometry, export, then each figure.
 using JobProgress = std::function<void(double)>;
 
-// Runs spec_path into out_dir; never throws (failures are in the outcome). On failure out_dir
-// gains no file. progress, when set, hears after each step (and 1 at the end, failed or not).
+// Runs spec_path into out_dir (made if missing; the run's staging, OutputFolder commits it);
+// never throws (failures are in the outcome, whose `out` is out_dir). progress, when set, hears
+// after each step (and 1 at the end, failed or not).
 JobOutcome run_job(const std::string& spec_path, const std::filesystem::path& out_dir,
                    const JobProgress& progress = {});
 

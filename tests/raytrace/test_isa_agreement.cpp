@@ -1,6 +1,13 @@
 // The same figure traced by every instruction set this CPU has (sse4.2 with 4-wide packets,
 // avx and avx2 with 8, avx512 with 16): the same object and line pixels, and nearly the same
 // colours. Odd image sizes leave partial packets and tiles at the right and bottom edges.
+//
+// Why they agree: Embree only names the triangle a ray hits (its watertight test decides that
+// alike on every ISA but for rays through an edge, where either neighbour may be named); the
+// point, normals and barycentrics are measured by the integrator in the same SSE2 arithmetic
+// whatever Embree's ISA, and lines are triangle tubes rather than Embree's curves. A pixel can
+// then differ only where a sample meets a shared edge: the mean difference bound, 0.25 of an
+// 8-bit level, allows about 1 pixel in 1000 to change fully; measured here: 0.
 #include <gtest/gtest.h>
 
 #include <cmath>

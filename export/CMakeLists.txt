@@ -23,7 +23,7 @@ target_include_directories(screwmesh_export PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(screwmesh_export PUBLIC screwmesh_geom
-  PRIVATE assimp::assimp screwmesh_lib3mf PkgConfig::LIBZIP TBB::tbb screwmesh_warnings)
+  PRIVATE assimp::assimp screwmesh_lib3mf PkgConfig::LIBZIP TBB::tbb nlohmann_json::nlohmann_json screwmesh_warnings)
 # sqrt never sets errno on a sum of squares; without this flag GCC keeps a scalar errno check in
 # the facet-normal loop and cannot vectorise it (bench_export: the writer's CPU time).
 set_source_files_properties(write_stl_binary.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

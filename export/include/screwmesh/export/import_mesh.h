@@ -1,6 +1,7 @@
 #pragma once
-// Reading mesh files back (through assimp): every format screwmesh writes, and whatever else
-// assimp reads.
+// Reading mesh files back: every format screwmesh writes (binary and ASCII STL, PLY, OBJ + MTL,
+// glb, 3MF), each by a small reader of screwmesh's own that checks every count and index before
+// it trusts it (issue 19; limits in docs/file_formats.md, "Reading").
 #include <filesystem>
 #include <vector>
 
@@ -8,15 +9,18 @@
 
 namespace screwmesh::io {
 
-// The parts of a mesh file: one Part per node that carries meshes, named after the node (else
-// its mesh; for STL and PLY, which hold one nameless mesh, after the file's stem), coloured with
-// its material's diffuse colour (grey when it has none), node transforms applied, lengths in
-// millimetres (a glTF file's metres are multiplied by 1000, a 3MF file's numbers by its unit
-// attribute's length in millimetres: 25.4 for unit="inch"), in the model's +Z-up frame (a glTF
-// file's +Y up is turned back: (x, y, z) → (x, −z, y)). Normals are dropped and exactly
-// coincident vertices welded, so a closed solid written unindexed (STL) reads back closed.
-// Points and lines are skipped. Throws geom::InputError(path, why) when the file cannot be read
-// or holds no triangle.
+// The parts of a mesh file, judged by its extension (.stl, .ply, .obj, .glb, .3mf, any case): one
+// Part per OBJ group (o/g), glTF node holding a mesh, or 3MF build item, named after it (STL and
+// PLY, which hold one nameless mesh, and OBJ faces outside any group: after the file's stem),
+// coloured with its material (OBJ Kd, glTF baseColorFactor, 3MF base or colour group; PLY the mean
+// vertex colour; grey when it has none), node and item transforms applied, lengths in millimetres
+// (a glTF file's metres are multiplied by 1000, a 3MF file's numbers by its unit attribute's length
+// in millimetres: 25.4 for unit="inch"), in the model's +Z-up frame (a glTF file's +Y up is turned
+// back: (x, y, z) → (x, −z, y)). Normals are ignored and exactly coincident vertices of a part
+// welded, so a closed solid written unindexed (STL) reads back closed. Points and lines are
+// skipped. Throws geom::InputError(path, why) when the file cannot be read, is over the reading
+// limits, is malformed (the reason names what is wrong, e.g. "face 12: vertex index -5 out of
+// range [0, 226)") or holds no triangle; never reads past its data or allocates beyond the limits.
 std::vector<geom::Part> import_parts(const std::filesystem::path& path);
 
 // Every part of the file in one mesh, each part's vertices kept apart (no welding across parts,

@@ -1,0 +1,33 @@
+#include "read_mesh_bytes.h"
+
+#include "read_3mf.h"
+#include "read_glb.h"
+#include "read_ply.h"
+#include "read_stl.h"
+#include "weld_vertices.h"
+
+namespace screwmesh::io {
+
+std::vector<geom::Part> read_mesh_bytes(std::string_view bytes, std::string_view extension, const std::string& stem,
+                                        const std::string& where, const ReadLimits& limits, const ReadBeside& beside) {
+  std::vector<geom::Part> parts;
+  if (extension == ".stl") parts = read_stl(bytes, where, limits);
+  else if (extension == ".ply") parts = read_ply(bytes, where, limits);
+  else if (extension == ".obj") parts = read_obj(bytes, where, limits, beside);
+  else if (extension == ".glb") parts = read_glb(bytes, where, limits);
+  else if (extension == ".3mf") parts = read_3mf(bytes, where, limits);
+  else
+    throw geom::InputError(where, "unknown mesh file extension '" + std::string(extension) + "' (read: " +
+                                      std::string(kReadableExtensions) + ")");
+  std::vector<geom::Part> out;
+  for (geom::Part& p : parts) {
+    if (p.mesh.empty()) continue;
+    if (p.name.empty()) p.name = stem;
+    p.mesh = weld_vertices(p.mesh);
+    out.push_back(std::move(p));
+  }
+  if (out.empty()) throw geom::InputError(where, "the file holds no triangle");
+  return out;
+}
+
+}  // namespace screwmesh::io

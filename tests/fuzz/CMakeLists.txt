@@ -1,4 +1,4 @@
-# The libFuzzer target needs clang (-fsanitize=fuzzer): it is compiled by a custom command with
+# The libFuzzer targets need clang (-fsanitize=fuzzer): it is compiled by a custom command with
 # clang++ from the same sources as the readers, and a ctest test runs it for a bounded time from
 # a corpus seeded with the samples. Skipped (with a message) where clang++ is not installed.
 find_program(SCREWMESH_CLANGXX NAMES clang++ clang++-14)
@@ -34,3 +34,26 @@ add_test(NAME fuzz.json_inputs
   COMMAND ${CMAKE_COMMAND} -DFUZZER=${fuzz_exe} -DSAMPLES=${PROJECT_SOURCE_DIR}/samples
           -DWORK=${CMAKE_BINARY_DIR}/fuzz -DSECONDS=30 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties(fuzz.json_inputs PROPERTIES TIMEOUT 120)
+
+# The mesh readers behind `screwmesh check` (issue 19): the same sources as screwmesh_export's
+# readers, with libzip (3MF) and nlohmann-json (glb) as the export library uses them.
+set(mesh_reader_sources read_mesh_bytes read_stl read_ply ply_header read_obj read_glb gltf_accessor read_3mf
+    read_zip_entry threemf_model xml_tags read_text weld_vertices millimetres_per_3mf_unit)
+list(TRANSFORM mesh_reader_sources PREPEND ${PROJECT_SOURCE_DIR}/export/)
+list(TRANSFORM mesh_reader_sources APPEND .cpp)
+set(mesh_fuzz_exe ${CMAKE_BINARY_DIR}/bin/fuzz_mesh_readers)
+add_custom_command(OUTPUT ${mesh_fuzz_exe}
+  COMMAND ${SCREWMESH_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
+          -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/export -I${PROJECT_SOURCE_DIR}/export/include
+          -I${PROJECT_SOURCE_DIR}/geom/include -I${eigen_include}
+          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mesh_readers.cpp ${mesh_reader_sources} -lzip -o ${mesh_fuzz_exe}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mesh_readers.cpp ${mesh_reader_sources}
+  COMMENT "Building the mesh readers' libFuzzer target with clang++"
+  VERBATIM)
+add_custom_target(fuzz_mesh_readers ALL DEPENDS ${mesh_fuzz_exe})
+
+# Seed corpus: tiny files of every format (tests/fuzz/seeds/mesh, each prefixed with its selector).
+add_test(NAME fuzz.mesh_readers
+  COMMAND ${CMAKE_COMMAND} -DFUZZER=${mesh_fuzz_exe} -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh
+          -DWORK=${CMAKE_BINARY_DIR}/fuzz-mesh -DSECONDS=30 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_mesh_fuzzer.cmake)
+set_tests_properties(fuzz.mesh_readers PROPERTIES TIMEOUT 120)

@@ -6,7 +6,22 @@
 #include "read_stl.h"
 #include "weld_vertices.h"
 
+#include <limits>
+
 namespace screwmesh::io {
+namespace {
+
+// Transforms (glb nodes, 3MF items) may carry a float file's coordinates out of what any mesh
+// file holds; the checks downstream need finite, float-sized numbers.
+void check_coordinates(const geom::Part& p, const std::string& where) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  for (std::size_t i = 0; i < p.mesh.vertices.size(); ++i)
+    if (!(p.mesh.vertices[i].cwiseAbs().maxCoeff() <= kMax))
+      throw geom::InputError(where, "part '" + p.name + "' vertex " + std::to_string(i) +
+                                        ": a coordinate is not finite or beyond float range");
+}
+
+}  // namespace
 
 std::vector<geom::Part> read_mesh_bytes(std::string_view bytes, std::string_view extension, const std::string& stem,
                                         const std::string& where, const ReadLimits& limits, const ReadBeside& beside) {
@@ -23,6 +38,7 @@ std::vector<geom::Part> read_mesh_bytes(std::string_view bytes, std::string_view
   for (geom::Part& p : parts) {
     if (p.mesh.empty()) continue;
     if (p.name.empty()) p.name = stem;
+    check_coordinates(p, where);
     p.mesh = weld_vertices(p.mesh);
     out.push_back(std::move(p));
   }

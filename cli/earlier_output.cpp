@@ -68,12 +68,14 @@ std::string accounted_files(const fs::path& manifest_path, std::set<std::string>
   return "";
 }
 
-// Every entry under dir, relative, sorted (so that the entry named in a refusal is always the same).
-std::vector<fs::path> entries_under(const fs::path& dir) {
+// Every entry under dir but the lock and `own` (and what is in it), relative, sorted (so that
+// the entry named in a refusal is always the same).
+std::vector<fs::path> entries_under(const fs::path& dir, const fs::path& own) {
   std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const fs::path rel = e.path().lexically_relative(dir);  // fs::relative would follow symlinks
-    if (rel != kLockName) out.push_back(rel);
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    const fs::path rel = it->path().lexically_relative(dir);  // fs::relative would follow symlinks
+    if (!own.empty() && rel == own) it.disable_recursion_pending();
+    else if (rel != kLockName) out.push_back(rel);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -81,8 +83,8 @@ std::vector<fs::path> entries_under(const fs::path& dir) {
 
 }  // namespace
 
-std::string single_in_the_way(const fs::path& dir) {
-  const std::vector<fs::path> entries = entries_under(dir);
+std::string single_in_the_way(const fs::path& dir, const fs::path& own) {
+  const std::vector<fs::path> entries = entries_under(dir, own);
   if (entries.empty()) return "";
   if (!fs::exists(fs::symlink_status(dir / "manifest.json")))
     return entries.front().string() + ": not from an earlier screwmesh run (there is no manifest.json)";
@@ -100,8 +102,8 @@ std::string single_in_the_way(const fs::path& dir) {
   return "";
 }
 
-std::string batch_in_the_way(const fs::path& dir) {
-  for (const fs::path& rel : entries_under(dir)) {
+std::string batch_in_the_way(const fs::path& dir, const fs::path& own) {
+  for (const fs::path& rel : entries_under(dir, own)) {
     if (rel.has_parent_path()) continue;  // judged with the folder it is in
     if (!fs::is_directory(fs::symlink_status(dir / rel)))
       return rel.string() + ": not the folder of an earlier screwmesh batch job";

@@ -10,11 +10,12 @@ namespace screwmesh::cli {
 
 // What in dir (one run's output folder) is in the way, as "ENTRY: why"; "" when dir is empty or
 // holds only an earlier run's output (manifest.json, report.json and the paths the manifest
-// lists, with their folders). DIR's lock file is not looked at.
-std::string single_in_the_way(const std::filesystem::path& dir);
+// lists, with their folders). DIR's lock file and the entry named `own` (the run's staging
+// folder, when DIR is judged again at the commit) are not looked at.
+std::string single_in_the_way(const std::filesystem::path& dir, const std::filesystem::path& own = {});
 
 // The same for a batch's DIR: every entry must be a folder holding an earlier run's output
 // (one spec's folder of an earlier batch).
-std::string batch_in_the_way(const std::filesystem::path& dir);
+std::string batch_in_the_way(const std::filesystem::path& dir, const std::filesystem::path& own = {});
 
 }  // namespace screwmesh::cli

@@ -40,8 +40,7 @@ OutputFolder::OutputFolder(const fs::path& dir, Layout layout)
   try {
     lock();
     recover_leftovers(dir_);
-    const std::string why = layout_ == Layout::single ? single_in_the_way(dir_) : batch_in_the_way(dir_);
-    if (!why.empty()) throw geom::InputError("--out " + dir_.string(), why + "; nothing was changed");
+    refuse_what_is_in_the_way("");
     staging_ = dir_ / (kStagingPrefix + id_);
     fs::create_directory(staging_);
   } catch (...) {
@@ -110,7 +109,16 @@ void OutputFolder::roll_back() {
   moves_.clear();
 }
 
+void OutputFolder::refuse_what_is_in_the_way(const std::string& when) const {
+  const fs::path own = staging_.empty() ? fs::path() : staging_.filename();
+  const std::string why = layout_ == Layout::single ? single_in_the_way(dir_, own) : batch_in_the_way(dir_, own);
+  if (!why.empty()) throw geom::InputError("--out " + dir_.string(), why + when + "; nothing was changed");
+}
+
 bool OutputFolder::commit(const std::vector<std::string>& names, const std::function<bool()>& keep_going) {
+  // What a user put into DIR while the run worked is not the earlier output: it must not be
+  // replaced with it.
+  refuse_what_is_in_the_way(" (put there while the run worked)");
   const fs::path replaced = dir_ / (kReplacedPrefix + id_), incoming = dir_ / (kIncomingPrefix + id_);
   // A batch's failed jobs leave partial folders in staging: they must never reach DIR, not
   // even through the next run's finishing of a killed commit.

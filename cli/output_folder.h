@@ -49,7 +49,8 @@ class OutputFolder {
   // Moves the staged entries `names` into DIR (single: every staged entry, replacing all of the
   // earlier output; batch: the folders of the jobs that succeeded, each replacing its namesake).
   // Returns false, with DIR as it was, when keep_going() says no before the point of no return;
-  // throws std::runtime_error, with DIR as it was, when a move fails.
+  // throws std::runtime_error, with DIR as it was, when a move fails, and geom::InputError when
+  // DIR was given something else than an earlier output while the run worked.
   // Test hook: SCREWMESH_TEST_FAIL_COMMIT_STEP=K makes the K-th move fail (rollback is tested).
   bool commit(const std::vector<std::string>& names, const std::function<bool()>& keep_going);
 
@@ -61,6 +62,8 @@ class OutputFolder {
   void lock();
   void move(const std::filesystem::path& from, const std::filesystem::path& to);
   void roll_back();
+  // Throws geom::InputError naming what in DIR is not an earlier output; `when` is added to it.
+  void refuse_what_is_in_the_way(const std::string& when) const;
 
   std::filesystem::path dir_;
   Layout layout_;

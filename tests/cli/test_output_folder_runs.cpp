@@ -61,12 +61,17 @@ INSTANTIATE_TEST_SUITE_P(Signals, Interrupted,
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST_F(OutputFolderRuns, InterruptedBatchLeavesEveryFolderAsItWas) {
-  const fs::path quick = write("quick.json", small_spec()), slow = write("slow.json", small_spec(R"("stl")", kSlowFigure));
+  const fs::path quick = write("quick.json", small_spec()), slow = write("slow.json", small_spec());
   ASSERT_EQ(run(q(quick) + " " + q(slow), dir / "out").exit_code, 0);
+  write("slow.json", small_spec(R"("stl")", kSlowFigure));
   const auto before = snapshot(dir);
   auto p = std::make_unique<RunProcess>(
       std::vector<std::string>{"run", quick.string(), slow.string(), "--out", (dir / "out").string()}, dir.string() + "-log");
   ASSERT_TRUE(wait_for_staging(dir / "out"));
+  // until the quick job is done (its manifest written in the staging folder)
+  const fs::path staged = entries_starting(dir / "out", ".screwmesh-staging-").at(0) / "quick" / "manifest.json";
+  for (int i = 0; i < 6000 && !fs::exists(staged); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(staged));
   ::kill(p->pid, SIGTERM);
   EXPECT_EQ(p->wait(), 128 + SIGTERM);
   EXPECT_EQ(snapshot(dir), before);  // not even the quick job's folder, finished long before
@@ -77,8 +82,9 @@ TEST_F(OutputFolderRuns, AWorkerThatDiesIsAFaultAndDirStaysAsItWas) {
   const fs::path spec = write("slow.json", small_spec(R"("stl")", kSlowFigure));
   const auto before = snapshot(dir);
   auto p = start(spec, dir / "out");
-  ASSERT_GT(p->child(), 0);
-  ::kill(p->child(), SIGKILL);
+  const pid_t worker = p->child();
+  ASSERT_GT(worker, 0);
+  ::kill(worker, SIGKILL);
   const int code = p->wait();
   expect_fault({code, "", p->err()}, 1, "worker process died of signal 9");
   EXPECT_EQ(snapshot(dir), before);
@@ -109,8 +115,7 @@ TEST_F(OutputFolderRuns, ARunKilledOutrightTakesItsWorkerAlongAndTheNextRunClean
 }
 
 TEST_F(OutputFolderRuns, ASecondRunOnALockedDirIsRefusedAndTheFirstIsWhole) {
-  const fs::path medium = write("medium.json", small_spec(R"("stl")",
-      R"([{"name": "m", "preset": "parts", "width": 800, "height": 600, "samples": 16}])"));
+  const fs::path medium = write("medium.json", small_spec(R"("stl")", kMediumFigure));
   auto first = start(medium, dir / "out");
   const auto second = run(q(write("s.json", small_spec(R"("ply")"))), dir / "out");
   expect_input_error(second, "--out " + (dir / "out").string() + ": another screwmesh run is writing here (process " +
@@ -121,6 +126,19 @@ TEST_F(OutputFolderRuns, ASecondRunOnALockedDirIsRefusedAndTheFirstIsWhole) {
   EXPECT_TRUE(fs::exists(dir / "out" / "figures" / "m.png"));
   EXPECT_FALSE(fs::exists(dir / "out" / "tetrahedron.ply"));
   EXPECT_EQ(hidden_leftovers(dir), std::vector<std::string>{});
+}
+
+TEST_F(OutputFolderRuns, AUserFilePutIntoDirWhileTheRunWorksIsNotReplaced) {
+  earlier_output(dir / "out", small_spec());
+  const fs::path medium = write("medium.json", small_spec(R"("stl")", kMediumFigure));
+  auto before = snapshot(dir);
+  auto p = start(medium, dir / "out");
+  write("out/notes.txt", "mine");
+  const int code = p->wait();
+  expect_fault({code, "", p->err()}, 2, "notes.txt: not part of the earlier screwmesh output (its manifest.json does "
+                                        "not list it) (put there while the run worked); nothing was changed");
+  before["out/notes.txt"] = "mine";
+  EXPECT_EQ(snapshot(dir), before);
 }
 
 TEST_F(OutputFolderRuns, ALockHeldByAnotherProcessRefusesTheRun) {

@@ -18,8 +18,11 @@ inline std::string small_spec(const std::string& formats = R"("stl")", const std
   {"direction": [0, 0, 1], "point": [0, 0, 0], "angle_deg": 40, "translation": 0.8},
   {"direction": [0.5, 0, 0.8660254037844386], "point": [0, 1, 0], "angle_deg": 70, "translation": 0.6}]}})";
 }
-// One figure of the parts: 120×90 is quick; the slow one takes seconds (to be signalled).
+// One figure of the parts: 120×90 is quick; the medium one takes a second or two (a run that
+// something happens beside), the slow one several (to be signalled).
 inline const std::string kSmallFigure = R"([{"name": "parts", "preset": "parts", "width": 120, "height": 90}])";
+inline const std::string kMediumFigure =
+    R"([{"name": "m", "preset": "parts", "width": 1280, "height": 960, "samples": 40}])";
 inline const std::string kSlowFigure =
     R"([{"name": "slow", "preset": "parts", "width": 1600, "height": 1200, "samples": 64}])";
 // A spec refused at once (exit 2), after DIR was locked and put right.

@@ -47,10 +47,15 @@ struct RunProcess {
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
   std::string err() const { return slurp(err_log); }
-  // The worker process it forked, or -1 (from /proc: its only child).
+  // The worker process it forked (from /proc: its only child), polled for up to a minute (the
+  // staging folder appears just before the fork); -1 when there is none.
   pid_t child() const {
-    const std::string kids = slurp("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
-    return kids.empty() ? -1 : std::stoi(kids);
+    for (int i = 0; i < 6000; ++i) {
+      const std::string kids = slurp("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+      if (!kids.empty()) return std::stoi(kids);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return -1;
   }
   ~RunProcess() {
     if (pid > 0) {

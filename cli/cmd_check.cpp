@@ -34,7 +34,7 @@ int run_check(const Invocation& inv) {
     all_valid = all_valid && v.valid;
     files.push_back(mesh_validity_json(inv.inputs[i], v));
   }
-  std::cout << json{{"files", files}}.dump(2) << '\n';
+  std::cout << dumped(json{{"files", files}}) << '\n';
   return all_valid ? 0 : 3;
 }
 

@@ -1,5 +1,7 @@
 #include "json_io.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -47,7 +49,8 @@ json read_json_input(const std::string& file) {
   return parse_json(buf.str(), file == "-" ? "<stdin>" : file);
 }
 
-namespace {
+std::string dumped(const json& j, int indent) { return j.dump(indent, ' ', false, json::error_handler_t::replace); }
+
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -62,7 +65,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return row[b.size()];
 }
-}  // namespace
 
 void check_keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed) {
   check_keys(obj, path, std::span<const char* const>(allowed.begin(), allowed.size()));
@@ -95,6 +97,13 @@ double read_number(const json& j, const std::string& path) {
   if (!j.is_number()) throw InputError(path, "expected a number");
   const double x = j.get<double>();
   if (!std::isfinite(x)) throw InputError(path, "not a finite number");
+  // Beyond this a value leaves the others of its spec no digit (doubles hold 16), and squares
+  // and products of a few of them, which every formula takes, would overflow to infinity.
+  if (std::abs(x) > kMaxMagnitude) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%.3g is out of range (every number must be at most 1e15 in magnitude)", x);
+    throw InputError(path, text);
+  }
   return x;
 }
 

@@ -38,6 +38,15 @@ void check_keys(const json& obj, const std::string& path, std::span<const char* 
 // obj[key], refusing a missing key.
 const json& require(const json& obj, const std::string& path, const char* key);
 
+// j as text (indent as json::dump), with bytes that are not UTF-8 (a path's, say) replaced by
+// U+FFFD rather than thrown on: the output of a command is always valid JSON.
+std::string dumped(const json& j, int indent = 2);
+// How far apart two words are (Levenshtein), for the did-you-means.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+// The largest magnitude a spec's number may have.
+constexpr double kMaxMagnitude = 1e15;
+// A finite JSON number of magnitude at most kMaxMagnitude; InputError(path) otherwise.
 double read_number(const json& j, const std::string& path);
 geom::Vec3 read_vec3(const json& j, const std::string& path);
 // A vec3 that must be unit within kUnitTolerance (zero and non-unit refused); returned normalized.

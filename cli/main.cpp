@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.h"
+#include "json_io.h"
 #include "screwmesh/geom/input_error.h"
 
 #ifndef SCREWMESH_VERSION
@@ -44,6 +45,23 @@ int main(int argc, char** argv) {
           ->check(CLI::Range(1, 1024));
     }
     bound.push_back(std::move(b));
+  }
+
+  // CLI11 answers an unknown subcommand with "A subcommand is required": name it, and the nearest.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string given = argv[1];
+    std::string names, nearest;
+    std::size_t best = 3;  // suggest only within two edits
+    bool known = false;
+    for (const Command& c : commands()) {
+      const std::string name(c.name);
+      known = known || name == given;
+      names += (names.empty() ? "" : ", ") + name;
+      if (const std::size_t d = edit_distance(given, name); d < best) best = d, nearest = name;
+    }
+    if (!known)
+      return fail(2, "unknown subcommand \"" + given + "\"" +
+                         (nearest.empty() ? "" : " (did you mean \"" + nearest + "\"?)") + "; the subcommands are " + names);
   }
 
   try {

@@ -38,7 +38,8 @@ Model build_synthesis_model(const RunSpec& spec);
 geom::TwoScrewCylindroid scaled_cylindroid(const geom::TwoScrewCylindroid& c, double k);
 
 // The scale (mm per input unit) that makes a model of the given extent (input units) about
-// 120 mm across, unless the spec sets scale_mm.
+// 120 mm across, unless the spec sets scale_mm. Throws InputError (scale_mm, chordal_error_mm,
+// thickness_mm, clearance_mm) when the model at that scale is beyond the limits of docs/spec.md.
 double model_scale(const RunSpec& spec, double extent);
 
 }  // namespace screwmesh::cli

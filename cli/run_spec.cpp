@@ -1,6 +1,7 @@
 #include "run_spec.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "screwmesh/geom/input_error.h"
 
@@ -74,7 +75,11 @@ FigureSpec parse_figure(const json& j, const std::string& path, std::size_t inde
   if (j.contains("view")) f.view = one_of(j["view"], child_path(path, "view"), kViews);
   if (j.contains("width")) f.width = pixels(j["width"], child_path(path, "width"));
   if (j.contains("height")) f.height = pixels(j["height"], child_path(path, "height"));
-  if (j.contains("samples")) f.samples = pixels(j["samples"], child_path(path, "samples"));
+  if (j.contains("samples")) {
+    const double n = read_number(j["samples"], child_path(path, "samples"));
+    if (n < 1 || n > 4096 || n != std::floor(n)) throw InputError(child_path(path, "samples"), "expected an integer in [1, 4096]");
+    f.samples = static_cast<int>(n);
+  }
   if (j.contains("transparent")) {
     if (!j["transparent"].is_boolean()) throw InputError(child_path(path, "transparent"), "expected true or false");
     f.transparent = j["transparent"].get<bool>();
@@ -85,6 +90,26 @@ FigureSpec parse_figure(const json& j, const std::string& path, std::size_t inde
     f.frames = static_cast<int>(n);
   }
   return f;
+}
+
+// A run renders at most this many pixel samples (width × height × samples × frames, summed over
+// its figures): about 2 billion rays, a few minutes on two cores (docs/spec.md, "Limits").
+constexpr double kMaxPixelSamples = 1073741824.0;  // 2^30
+
+void require_bounded_rendering(const std::vector<FigureSpec>& figures) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    const FigureSpec& f = figures[i];
+    total += double(f.width) * f.height * f.samples * std::max(f.frames, 1);
+    if (total > kMaxPixelSamples) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "the figures up to this one need %.3g pixel samples (width × height × samples × frames); "
+                    "the limit is %.3g a run",
+                    total, kMaxPixelSamples);
+      throw InputError(index_path("figures", i), text);
+    }
+  }
 }
 
 }  // namespace
@@ -110,6 +135,7 @@ RunSpec parse_run_spec(const json& j) {
     const json& figs = j["figures"];
     if (!figs.is_array()) throw InputError("figures", "expected an array of figure objects");
     for (std::size_t i = 0; i < figs.size(); ++i) s.figures.push_back(parse_figure(figs[i], index_path("figures", i), i));
+    require_bounded_rendering(s.figures);
   }
   if (j.contains("scale_mm")) s.scale_mm = positive(j["scale_mm"], "scale_mm");
   if (j.contains("thickness_mm")) s.thickness_mm = positive(j["thickness_mm"], "thickness_mm");

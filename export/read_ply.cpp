@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "ply_header.h"
@@ -90,10 +91,19 @@ void read_vertex(const PlyElement& e, std::uint64_t record, PlyValues& values, R
   if (has_rgb) r.colour_sum += geom::Vec3(rgb[0], rgb[1], rgb[2]), ++r.coloured;
 }
 
+// A value as the file wrote it: an integer without decimals, anything else as %g.
+std::string shown(double v) {
+  if (std::floor(v) == v && std::abs(v) < 9e15) return std::to_string(std::int64_t(v));
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 std::uint32_t checked_index(double v, std::uint64_t face, const Reading& r, const std::string& where) {
-  if (!(v >= 0 && double(std::uint64_t(v)) == v && std::uint64_t(v) < r.vertex_count))
-    throw geom::InputError(where, "face " + std::to_string(face) + ": vertex index " + std::to_string(std::int64_t(v)) +
-                                      " out of range [0, " + std::to_string(r.vertex_count) + ")");
+  // Compared as doubles first: casting a value beyond the integers' range is undefined.
+  if (!(v >= 0 && v < double(r.vertex_count) && std::floor(v) == v))
+    throw geom::InputError(where, "face " + std::to_string(face) + ": vertex index " + shown(v) + " out of range [0, " +
+                                      std::to_string(r.vertex_count) + ")");
   return std::uint32_t(v);
 }
 
@@ -106,7 +116,7 @@ void read_face(const PlyElement& e, std::uint64_t record, PlyValues& values, Rea
     }
     const double n = values.next(p.count_type, e.name, record);
     if (!(n >= 0 && n <= double(values.left())))  // every index takes a byte (ascii: a digit) at least
-      throw geom::InputError(where, "face " + std::to_string(record) + ": list of " + std::to_string(n) +
+      throw geom::InputError(where, "face " + std::to_string(record) + ": list of " + shown(n) +
                                         " indices longer than the data left");
     const auto count = std::uint64_t(n);
     const bool indices = p.role == PlyProperty::kIndices;

@@ -76,6 +76,7 @@ const Hostile kCases[] = {
     {"ply_index_minus_5", ".ply", text(tri_ply("3 0 1 -5\n")), "face 0: vertex index -5 out of range [0, 3)"},
     {"ply_index_2_to_31", ".ply", text(tri_ply("3 0 1 2147483647\n")), "vertex index 2147483647 out of range"},
     {"ply_index_not_integer", ".ply", text(ply("ascii", "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar float vertex_indices\n", "0 0 0\n1 0 0\n0 1 0\n3 0 1 1.5\n")), "out of range"},
+    {"ply_index_1e30", ".ply", text(ply("ascii", "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar double vertex_indices\n", "0 0 0\n1 0 0\n0 1 0\n3 0 1 1e30\n")), "vertex index 1e+30 out of range [0, 3)"},
     {"ply_face_list_longer_than_data", ".ply",
      text(ply("binary_little_endian", kTriangleHeader, std::string(36, '\0') + "\xff" + le32(0) + le32(1))), "longer than the data left"},
     {"ply_uint_list_count_2_to_32", ".ply",

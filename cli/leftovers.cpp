@@ -3,6 +3,7 @@
 #include <map>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 namespace screwmesh::cli {
 
@@ -23,11 +24,13 @@ void remove_tree(const fs::path& p) {
 
 // Moves every entry of `from` into dir, except where dir has one of that name already.
 void move_back(const fs::path& from, const fs::path& dir) {
-  for (const auto& e : fs::directory_iterator(from)) {
-    const fs::path to = dir / e.path().filename();
+  std::vector<fs::path> entries;  // listed first: a folder is not changed while it is read
+  for (const auto& e : fs::directory_iterator(from)) entries.push_back(e.path());
+  for (const fs::path& entry : entries) {
+    const fs::path to = dir / entry.filename();
     std::error_code ec;
     if (fs::exists(fs::symlink_status(to))) continue;
-    fs::rename(e.path(), to, ec);
+    fs::rename(entry, to, ec);
     if (ec) throw std::runtime_error(to.string() + ": cannot restore what a killed run moved (" + ec.message() + ")");
   }
 }

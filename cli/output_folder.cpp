@@ -122,8 +122,10 @@ bool OutputFolder::commit(const std::vector<std::string>& names, const std::func
   const fs::path replaced = dir_ / (kReplacedPrefix + id_), incoming = dir_ / (kIncomingPrefix + id_);
   // A batch's failed jobs leave partial folders in staging: they must never reach DIR, not
   // even through the next run's finishing of a killed commit.
+  std::vector<fs::path> unwanted;  // listed first: a folder is not changed while it is read
   for (const auto& e : fs::directory_iterator(staging_))
-    if (std::find(names.begin(), names.end(), e.path().filename().string()) == names.end()) fs::remove_all(e.path());
+    if (std::find(names.begin(), names.end(), e.path().filename().string()) == names.end()) unwanted.push_back(e.path());
+  for (const fs::path& p : unwanted) fs::remove_all(p);
   std::vector<std::string> old;
   if (layout_ == Layout::single) old = replaced_entries(dir_, staging_);
   else

@@ -131,6 +131,13 @@ TEST_F(OutputFolder, DirThatIsAFileIsRefused) {
   EXPECT_EQ(slurp(dir / "out"), "a file");
 }
 
+TEST_F(OutputFolder, DirThatIsADanglingSymlinkIsRefused) {
+  fs::create_directory_symlink(dir / "nowhere", dir / "out");
+  expect_input_error(run(q(write("s.json", small_spec())), dir / "out"), "is not a folder");
+  EXPECT_TRUE(fs::is_symlink(dir / "out"));
+  EXPECT_FALSE(fs::exists(dir / "nowhere"));
+}
+
 TEST_F(OutputFolder, DirUnderAFileIsRefusedAndNothingIsMade) {
   write("file", "a file");
   const auto before = snapshot(dir);

@@ -210,6 +210,13 @@ TEST_F(OutputFolderRuns, BatchOfLikeNamedSpecsWritesOneFolderEachInsideDir) {
   EXPECT_EQ(hidden_leftovers(dir), std::vector<std::string>{});
 }
 
+TEST_F(OutputFolderRuns, BatchSpecFromStandardInputHasItsOwnFolder) {
+  const auto r = run_cli("run - " + q(write("stdin.json", small_spec())) + " --out " + q(dir / "out"), small_spec(R"("ply")"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "stdin" / "tetrahedron.ply"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "stdin-2" / "tetrahedron.stl"));
+}
+
 TEST_F(OutputFolderRuns, BatchReplacesItsOwnFoldersAndKeepsTheOthers) {
   const fs::path a = write("a.json", small_spec()), b = write("b.json", small_spec());
   ASSERT_EQ(run(q(a) + " " + q(b), dir / "out").exit_code, 0);

@@ -103,7 +103,7 @@ void work(const Invocation& inv, const std::vector<std::string>& specs, const st
       outcomes[i] = run_job(specs[i], roots[i], [&progress, i](double f) { progress.report(i, f); });
     });
   }
-  if (!write_all(fd, outcomes_json(outcomes).dump())) std::exit(1);
+  if (!write_all(fd, dumped(outcomes_json(outcomes), -1))) std::exit(1);
 }
 
 // The one-line message and exit code of a run a signal stopped (DIR is as it was by then).
@@ -155,7 +155,7 @@ int run_run(const Invocation& inv) {
     summary["jobs"].push_back(outcome_json(o));
   }
   summary["ok"] = code == 0;
-  std::cout << summary.dump(2) << '\n';
+  std::cout << dumped(summary) << '\n';
   return code;
 }
 

@@ -190,8 +190,8 @@ JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir, con
       },
       [&] { figures = figure_stage(spec, model, out_dir, step); });
   const json manifest = {{"outputs", std::move(outputs)}, {"figures", std::move(figures)}};
-  write_text(out_dir / "report.json", model.report.dump(2) + "\n");
-  write_text(out_dir / "manifest.json", manifest.dump(2) + "\n");
+  write_text(out_dir / "report.json", dumped(model.report) + "\n");
+  write_text(out_dir / "manifest.json", dumped(manifest) + "\n");
   o.outputs = manifest["outputs"].size();
   o.figures = manifest["figures"].size();
   return o;

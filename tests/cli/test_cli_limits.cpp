@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_runner.h"
 #include "scratch_dir.h"
 
@@ -98,6 +100,19 @@ TEST_F(CliLimits, CommandLineMistakesAreNamed) {
     EXPECT_NE(r.err.find("--jobs"), std::string::npos) << r.err;
     EXPECT_LT(r.err.size(), 120u) << r.err;  // no 309-digit number
   }
+}
+
+// A path that is not UTF-8 is still a path: the run writes there, and its JSON summary stays
+// valid JSON (the bytes shown as U+FFFD).
+TEST_F(CliLimits, PathsThatAreNotUtf8AreWrittenAndShown) {
+  const fs::path spec = dir / "sp\xff" "ec.json", out = dir / "o\xfe" "ut";
+  std::ofstream(spec) << "{" << kTask << R"(, "solids": ["tetrahedron"], "formats": ["stl"]})";
+  const auto r = run_cli("run '" + spec.string() + "' --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "manifest.json"));
+  const auto summary = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(summary.is_discarded()) << r.out;
+  EXPECT_NE(summary["jobs"][0]["spec"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos);
 }
 
 }  // namespace

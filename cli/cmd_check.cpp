@@ -1,6 +1,7 @@
-// screwmesh check FILE...: the validity of mesh files (CONTRACT.md). Every file is read before any
+// screwmesh check FILE... (or - for standard input): the validity of mesh files (CONTRACT.md). Every file is read before any
 // output, so that an unreadable file gives exit 2 and one error line, not a partial report.
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "screwmesh/export/import_mesh.h"
@@ -23,10 +24,25 @@ json mesh_validity_json(const std::string& path, const mesh::MeshValidity& v) {
           {"genus", v.genus}};
 }
 
+namespace {
+
+// Standard input (once: a second "-" reads nothing), at most one byte over the readers' limit,
+// which import_mesh_bytes then refuses: an endless stream is not read to the end.
+std::string standard_input() {
+  std::string bytes;
+  char chunk[65536];
+  while (bytes.size() <= io::kMaxMeshFileBytes && std::cin.read(chunk, sizeof chunk), std::cin.gcount() > 0)
+    bytes.append(chunk, std::size_t(std::cin.gcount()));
+  return bytes;
+}
+
+}  // namespace
+
 int run_check(const Invocation& inv) {
   std::vector<geom::TriangleMesh> meshes;
   meshes.reserve(inv.inputs.size());
-  for (const auto& path : inv.inputs) meshes.push_back(io::import_mesh(path));  // InputError(path) → exit 2
+  for (const auto& path : inv.inputs)  // InputError(path) → exit 2
+    meshes.push_back(path == "-" ? io::import_mesh_bytes(standard_input(), "-") : io::import_mesh(path));
   json files = json::array();
   bool all_valid = true;
   for (std::size_t i = 0; i < meshes.size(); ++i) {

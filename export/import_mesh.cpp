@@ -50,14 +50,50 @@ std::vector<geom::Part> import_parts(const std::filesystem::path& path) {
   return read_mesh_bytes(*bytes, lower_extension(path), path.stem().string(), where, limits, beside);
 }
 
-geom::TriangleMesh import_mesh(const std::filesystem::path& path) {
+namespace {
+
+// What the first bytes say the format is: glb and 3MF (a zip) by their magic, PLY by its
+// first line, binary STL by its size (84 + 50 per triangle), ASCII STL by "solid", OBJ by its
+// vertex lines; "" when none fits.
+std::string sniffed_extension(std::string_view b) {
+  if (b.starts_with("glTF")) return ".glb";
+  if (b.starts_with("PK\x03\x04")) return ".3mf";
+  if (b.starts_with("ply\n") || b.starts_with("ply\r\n")) return ".ply";
+  if (b.size() >= 84) {
+    std::uint32_t n = 0;
+    for (int k = 3; k >= 0; --k) n = (n << 8) | std::uint8_t(b[80 + std::size_t(k)]);
+    if (84 + 50 * std::uint64_t(n) == b.size()) return ".stl";
+  }
+  if (b.starts_with("solid")) return ".stl";
+  if (b.starts_with("v ") || b.find("\nv ") != std::string_view::npos) return ".obj";
+  return "";
+}
+
+// All parts in one mesh, each part's vertices kept apart.
+geom::TriangleMesh merged(const std::vector<geom::Part>& parts) {
   geom::TriangleMesh all;
-  for (const geom::Part& part : import_parts(path)) {
+  for (const geom::Part& part : parts) {
     const auto base = std::uint32_t(all.vertices.size());
     all.vertices.insert(all.vertices.end(), part.mesh.vertices.begin(), part.mesh.vertices.end());
     for (const auto& t : part.mesh.triangles) all.triangles.push_back({base + t[0], base + t[1], base + t[2]});
   }
   return all;
+}
+
+}  // namespace
+
+geom::TriangleMesh import_mesh_bytes(std::string_view bytes, const std::string& where) {
+  const ReadLimits limits;
+  check_budget(0, bytes.size(), limits.file_bytes, "bytes", where);
+  const std::string extension = sniffed_extension(bytes);
+  if (extension.empty())
+    throw geom::InputError(where, "not a mesh file screwmesh reads (binary or ASCII STL, PLY, OBJ, glb, 3MF)");
+  const ReadBeside nothing_beside = [](const std::string&) -> std::optional<std::string> { return std::nullopt; };
+  return merged(read_mesh_bytes(bytes, extension, "stdin", where, limits, nothing_beside));
+}
+
+geom::TriangleMesh import_mesh(const std::filesystem::path& path) {
+  return merged(import_parts(path));
 }
 
 }  // namespace screwmesh::io

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "screwmesh/export/import_mesh.h"
 #include "screwmesh/geom/input_error.h"
 
 namespace screwmesh::io {
@@ -12,7 +13,7 @@ namespace screwmesh::io {
 // What a reader accepts at most. The defaults are the documented limits (docs/file_formats.md,
 // "Reading"); the fuzz target passes smaller ones so that a 30 s run stays within its memory.
 struct ReadLimits {
-  std::uint64_t file_bytes = std::uint64_t(1) << 30;      // a mesh file (and an OBJ's .mtl)
+  std::uint64_t file_bytes = kMaxMeshFileBytes;            // a mesh file (and an OBJ's .mtl)
   std::uint64_t inflated_bytes = std::uint64_t(512) << 20;  // all the 3MF entries read, inflated
   std::size_t triangles = std::size_t(1) << 25;           // in the file, after fans and instances
   std::size_t vertices = std::size_t(1) << 25;            // in the file, before welding

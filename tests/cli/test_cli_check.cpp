@@ -230,3 +230,30 @@ TEST(CliCheck, UnreadableFileOfAnyKindIsOneErrorLineNamingIt) {
 
 }  // namespace
 }  // namespace screwmesh::test
+
+namespace screwmesh::test {
+namespace {
+
+// `check -`: the bytes on standard input, their format told by the bytes, read as a file would be.
+TEST(CliCheck, StandardInputIsReadInEveryFormatAndAnythingElseIsOneErrorLine) {
+  TempDir dir;
+  const std::vector<geom::Part> parts = {{"torus", torus_mesh(10, 3, 24, 12), Vec3(0.2, 0.3, 0.9)}};
+  for (const fs::path& file : write_every_format(dir.path, "solid", parts)) {
+    SCOPED_TRACE(file.filename().string());
+    const auto r = run_cli("check -", slurp(file));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["files"][0]["path"], "-");
+    EXPECT_EQ(j["files"][0]["triangles"], 24 * 12 * 2);
+    EXPECT_EQ(j["files"][0]["valid"], true);
+  }
+  for (const char* junk : {"", "hello", "solid but no facets", "PK\x03\x04 not a zip"}) {
+    const auto r = run_cli("check -", junk);
+    EXPECT_EQ(r.exit_code, 2) << junk;
+    EXPECT_EQ(r.err.rfind("screwmesh: error: -: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace screwmesh::test

@@ -2,12 +2,18 @@
 // Reading mesh files back: every format screwmesh writes (binary and ASCII STL, PLY, OBJ + MTL,
 // glb, 3MF), each by a small reader of screwmesh's own that checks every count and index before
 // it trusts it (issue 19; limits in docs/file_formats.md, "Reading").
+#include <cstdint>
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "screwmesh/geom/triangle_mesh.h"
 
 namespace screwmesh::io {
+
+// The largest mesh file the readers take (docs/file_formats.md, "Reading").
+inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(1) << 30;
 
 // The parts of a mesh file, judged by its extension (.stl, .ply, .obj, .glb, .3mf, any case): one
 // Part per OBJ group (o/g), glTF node holding a mesh, or 3MF build item, named after it (STL and
@@ -26,5 +32,11 @@ std::vector<geom::Part> import_parts(const std::filesystem::path& path);
 // Every part of the file in one mesh, each part's vertices kept apart (no welding across parts,
 // so that two solids that touch stay two closed solids). Throws as import_parts does.
 geom::TriangleMesh import_mesh(const std::filesystem::path& path);
+
+// As import_mesh, for a file's bytes that came without a name (`check -`): the format is told by
+// the bytes themselves (glb and 3MF magic, PLY header, binary STL size, "solid", OBJ vertex
+// lines); an OBJ reads without its .mtl. Throws geom::InputError(where, why) as import_parts
+// does, and when no format fits.
+geom::TriangleMesh import_mesh_bytes(std::string_view bytes, const std::string& where);
 
 }  // namespace screwmesh::io

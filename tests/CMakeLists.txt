@@ -35,8 +35,8 @@ if(SCREWMESH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
 # The export suite also reads 3MF with lib3mf, the 3MF consortium's library, independently of
-# the assimp reader under test, and edits 3MF packages (their unit) with libzip.
-# It reads files with assimp directly too (topology as an importer sees it, without welding).
+# screwmesh's own reader under test, and edits 3MF packages (their unit) with libzip. It reads
+# files with assimp too: topology as Blender's importer sees it, and the readings of before.
 if(TARGET export_tests)
   find_package(assimp 5.2 REQUIRED)
   target_link_libraries(export_tests PRIVATE assimp::assimp)

@@ -1,4 +1,4 @@
-// Every format written re-imports (through assimp) with the same parts, triangle counts, bounding
+// Every format written re-imports (through screwmesh's readers) with the same parts, triangle counts, bounding
 // boxes (to 1e-6 of the part's size) and colours, and each closed solid reads back closed.
 #include <fstream>
 #include <map>

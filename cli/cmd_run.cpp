@@ -149,7 +149,7 @@ int run_run(const Invocation& inv) {
     if (o.exit_code != 0) {
       std::cerr << "screwmesh: error: ";
       if (batch) std::cerr << o.spec << ": ";
-      std::cerr << o.error << '\n';
+      std::cerr << error_reason(o.error, o.exit_code) << '\n';
       if (code == 0) code = o.exit_code;
     }
     summary["jobs"].push_back(outcome_json(o));

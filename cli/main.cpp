@@ -15,7 +15,7 @@
 namespace {
 
 int fail(int code, const std::string& what) {
-  std::cerr << "screwmesh: error: " << what << '\n';
+  std::cerr << "screwmesh: error: " << screwmesh::cli::error_reason(what, code) << '\n';
   return code;
 }
 
@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
       return fail(2, e.what());
     } catch (const std::exception& e) {
       return fail(1, e.what());
+    } catch (...) {
+      return fail(1, "failed with an exception that is not a std::exception");
     }
   }
   return fail(1, "no subcommand");

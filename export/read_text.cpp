@@ -30,7 +30,8 @@ std::string_view next_line(std::string_view text, std::size_t& at) {
 std::optional<double> parse_float_number(std::string_view word) {
   if (word.starts_with('+')) word.remove_prefix(1);
   // from_chars reads "nan" and "inf" too: refuse words that do not start like a number.
-  const char c = word.empty() ? '\0' : word[word.starts_with('-') ? 1 : 0];
+  const std::size_t lead = word.starts_with('-') ? 1 : 0;  // a lone "-" has no digit after it
+  const char c = word.size() > lead ? word[lead] : '\0';
   if (!(c >= '0' && c <= '9') && c != '.') return std::nullopt;
   double v = 0;
   const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);

@@ -104,6 +104,8 @@ const Hostile kCases[] = {
     {"obj_index_garbage", ".obj", text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x/1\n"), "vertex index 'x/1'"},
     {"obj_missing_coordinate", ".obj", text("v 1 2\n"), "line 1: a coordinate is not a finite number"},
     {"obj_nan_coordinate", ".obj", text("v 1 2 nan\n"), "not a finite number"},
+    // A lone sign at the very end of the file: the fuzzer read the byte after it (fixed).
+    {"obj_lone_minus_at_end", ".obj", text("v 1 2 -"), "line 1: a coordinate is not a finite number"},
     {"obj_no_face", ".obj", text("v 0 0 0\nv 1 0 0\nv 0 1 0\n"), "holds no triangle"},
     // glb
     {"glb_wrong_magic", ".glb", text("glTX" + std::string(40, '\0')), "not a glb file"},

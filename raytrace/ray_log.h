@@ -11,7 +11,6 @@ namespace screwmesh::raytrace {
 
 struct RayLog {
   std::mutex mutex;
-  int width = 0;  // the packet width of the logged render: which of the tile lists holds it
   std::vector<TileRays<4>> tiles4;
   std::vector<TileRays<8>> tiles8;
   std::vector<TileRays<16>> tiles16;

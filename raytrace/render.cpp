@@ -111,7 +111,6 @@ void render_tile(RenderJob& job, int x0, int y0, int x1, int y1, Image& image) {
   job.occlusion_rays += tracer.counts.occlusion;
   if (ray_log) {
     std::lock_guard lock(ray_log->mutex);
-    ray_log->width = W;
     ray_log->tiles<W>().push_back(std::move(log));
   }
 }

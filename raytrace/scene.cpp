@@ -217,6 +217,5 @@ const Bounds3& Scene::bounds() const { return impl_->bounds; }
 const std::vector<Vec3>& Scene::framing_points() const { return impl_->framing; }
 std::size_t Scene::triangle_count() const { return impl_->triangles; }
 std::size_t Scene::segment_count() const { return impl_->segments; }
-int Scene::packet_width() const { return impl_->packet_width(); }
 
 }  // namespace screwmesh::raytrace

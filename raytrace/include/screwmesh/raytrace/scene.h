@@ -50,8 +50,6 @@ class Scene {
   const std::vector<Vec3>& framing_points() const;
   std::size_t triangle_count() const;
   std::size_t segment_count() const;
-  // Lanes of the ray packets its renders trace: the device's native width.
-  int packet_width() const;
 
   struct Impl;  // Embree handles and shading tables (raytrace/scene_data.h)
   const Impl& impl() const { return *impl_; }

@@ -21,7 +21,7 @@ void BM_CylindroidDisplaySurface(benchmark::State& state) {
   const double eps = static_cast<double>(state.range(0)) * 1e-3;
   std::size_t triangles = 0;
   for (auto _ : state) {
-    const geom::TriangleMesh m = mesh::ruled_surface_mesh(s, eps);
+    const core::TriangleMesh m = mesh::ruled_surface_mesh(s, eps);
     triangles += m.triangle_count();
     benchmark::DoNotOptimize(m.vertices.data());
   }
@@ -38,7 +38,7 @@ void BM_CylindroidSolid(benchmark::State& state) {
   o.thickness = static_cast<double>(state.range(0)) * 0.1;
   std::size_t triangles = 0;
   for (auto _ : state) {
-    const geom::TriangleMesh m = mesh::conoid_solid(s, mesh::cylindroid_nodal_line({}), o);
+    const core::TriangleMesh m = mesh::conoid_solid(s, mesh::cylindroid_nodal_line({}), o);
     triangles = m.triangle_count();
     benchmark::DoNotOptimize(m.vertices.data());
   }
@@ -51,7 +51,7 @@ void BM_CylindroidAlphaWrap(benchmark::State& state) {
   const mesh::RuledSurface s = mesh::cylindroid_surface({}, example1_A, -pi / 2, pi / 2, -60.0, 60.0);
   std::size_t triangles = 0;
   for (auto _ : state) {
-    const geom::TriangleMesh m = mesh::ruled_surface_wrap(s, 2.0, 0.05, static_cast<double>(state.range(0)) * 0.1);
+    const core::TriangleMesh m = mesh::ruled_surface_wrap(s, 2.0, 0.05, static_cast<double>(state.range(0)) * 0.1);
     triangles = m.triangle_count();
     benchmark::DoNotOptimize(m.vertices.data());
   }

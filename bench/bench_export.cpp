@@ -1,4 +1,4 @@
-// Binary STL export throughput (io::write_mesh: degenerate check, facet normals, float rounding,
+// Binary STL export throughput (export_::write_mesh: degenerate check, facet normals, float rounding,
 // the records written to a temporary, rename) against the floor: fwrite of the same 50-byte facet
 // records, already built, to a file in the same directory. Report the ratio of the two times.
 //   build/bin/screwmesh_bench --benchmark_filter=Export --benchmark_min_time=1
@@ -13,10 +13,12 @@
 
 #include "../tests/export/closed_solids.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace {
 
-using screwmesh::geom::Part;
+using screwmesh::core::Part;
 using screwmesh::geom::Vec3;
 
 std::filesystem::path bench_dir() {
@@ -51,7 +53,7 @@ std::vector<char> stl_records(const Part& part) {
 void BM_ExportStlBinary(benchmark::State& state) {
   const Part part = bench_part(int(state.range(0)), 200);
   const auto path = bench_dir() / "screwmesh-bench-export.stl";
-  for (auto _ : state) screwmesh::io::write_mesh(std::span(&part, 1), path, screwmesh::io::MeshFormat::stl_binary);
+  for (auto _ : state) screwmesh::export_::write_mesh(std::span(&part, 1), path, screwmesh::export_::MeshFormat::stl_binary);
   state.SetItemsProcessed(state.iterations() * std::int64_t(part.mesh.triangle_count()));
   state.SetBytesProcessed(state.iterations() * std::int64_t(84 + 50 * part.mesh.triangle_count()));
   std::filesystem::remove(path);

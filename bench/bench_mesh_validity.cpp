@@ -10,7 +10,7 @@ using namespace screwmesh;
 
 void BM_CheckMeshTorus(benchmark::State& state) {
   const int nu = static_cast<int>(state.range(0)), nv = nu / 2;
-  const geom::TriangleMesh torus = test::torus_mesh(40, 12, nu, nv);
+  const core::TriangleMesh torus = test::torus_mesh(40, 12, nu, nv);
   for (auto _ : state) {
     const mesh::MeshValidity v = mesh::check_mesh(torus);
     if (!v.valid) state.SkipWithError("torus not valid");

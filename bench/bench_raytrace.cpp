@@ -16,6 +16,7 @@
 #include "screwmesh/raytrace/device.h"
 #include "screwmesh/raytrace/figure.h"
 #include "simple_meshes.h"
+#include "screwmesh/geom/vec.h"
 
 namespace {
 
@@ -33,7 +34,7 @@ double cpu_seconds() {
 }
 
 // A ruled surface like a cylindroid (z = b sin 2θ on the generators through the z axis).
-geom::TriangleMesh ruled_surface(double r, double b, int nr, int nt) {
+core::TriangleMesh ruled_surface(double r, double b, int nr, int nt) {
   return test::grid_mesh(nt, nr, [&](int j, int i) {
     const double th = M_PI * j / nt, s = -r + 2 * r * i / nr;
     return Vec3(s * std::cos(th), s * std::sin(th), b * std::sin(2 * th));

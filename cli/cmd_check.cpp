@@ -31,7 +31,7 @@ namespace {
 std::string standard_input() {
   std::string bytes;
   char chunk[65536];
-  while (bytes.size() <= io::kMaxMeshFileBytes && std::cin.read(chunk, sizeof chunk), std::cin.gcount() > 0)
+  while (bytes.size() <= export_::kMaxMeshFileBytes && std::cin.read(chunk, sizeof chunk), std::cin.gcount() > 0)
     bytes.append(chunk, std::size_t(std::cin.gcount()));
   return bytes;
 }
@@ -39,10 +39,10 @@ std::string standard_input() {
 }  // namespace
 
 int run_check(const Invocation& inv) {
-  std::vector<geom::TriangleMesh> meshes;
+  std::vector<core::TriangleMesh> meshes;
   meshes.reserve(inv.inputs.size());
   for (const auto& path : inv.inputs)  // InputError(path) → exit 2
-    meshes.push_back(path == "-" ? io::import_mesh_bytes(standard_input(), "-") : io::import_mesh(path));
+    meshes.push_back(path == "-" ? export_::import_mesh_bytes(standard_input(), "-") : export_::import_mesh(path));
   json files = json::array();
   bool all_valid = true;
   for (std::size_t i = 0; i < meshes.size(); ++i) {

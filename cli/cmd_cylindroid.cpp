@@ -20,7 +20,7 @@ constexpr CylindroidSource kSources[] = {
 }  // namespace
 
 json compute_cylindroid(const json& in) {
-  if (!in.is_object()) throw geom::InputError("input", "expected a JSON object");
+  if (!in.is_object()) throw core::InputError("input", "expected a JSON object");
   std::array<const char*, std::size(kSources)> keys{};
   std::string names;
   const CylindroidSource* found = nullptr;
@@ -28,16 +28,16 @@ json compute_cylindroid(const json& in) {
     keys[i] = kSources[i].key;
     names += std::string(i ? " or " : "") + "\"" + keys[i] + "\"";
     if (!in.contains(keys[i])) continue;
-    if (found) throw geom::InputError(keys[i], "give one of " + names + ", not both");
+    if (found) throw core::InputError(keys[i], "give one of " + names + ", not both");
     found = &kSources[i];
   }
   if (found) return found->compute(in);
   try {  // a misspelt source key gets its did-you-mean; any other key is the form's business
     check_keys(in, "", keys);
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     if (std::string(e.what()).find("did you mean") != std::string::npos) throw;
   }
-  throw geom::InputError("input", "missing: give " + names);
+  throw core::InputError("input", "missing: give " + names);
 }
 
 int run_cylindroid(const Invocation& inv) { return run_json_command(inv, compute_cylindroid); }

@@ -9,7 +9,7 @@ json compute_screw(const json& in) {
   geom::RigidTransform d;
   if (in.contains("transform")) {
     if (in.contains("from") || in.contains("to"))
-      throw geom::InputError("transform", "give either \"transform\" or \"from\" and \"to\", not both");
+      throw core::InputError("transform", "give either \"transform\" or \"from\" and \"to\", not both");
     d = read_transform(in["transform"], "transform");
   } else {
     const auto from = read_transform(require(in, "", "from"), "from");

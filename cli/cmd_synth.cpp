@@ -59,13 +59,13 @@ json bennett_json(const geom::BennettDimensions& b) {
 geom::RRSynthesis synthesize_task(const json& in) {
   check_keys(in, "", {"positions", "relative_screws", "description"});
   if (in.contains("description") && !in["description"].is_string())
-    throw geom::InputError("description", "expected a string");
+    throw core::InputError("description", "expected a string");
   const bool positions = in.contains("positions"), screws = in.contains("relative_screws");
   if (positions && screws)
-    throw geom::InputError("relative_screws", "give \"positions\" or \"relative_screws\", not both");
+    throw core::InputError("relative_screws", "give \"positions\" or \"relative_screws\", not both");
   if (positions) {
     const json& p = in["positions"];
-    if (!p.is_array() || p.size() != 3) throw geom::InputError("positions", "expected an array of 3 transforms");
+    if (!p.is_array() || p.size() != 3) throw core::InputError("positions", "expected an array of 3 transforms");
     std::array<geom::RigidTransform, 3> t;
     for (std::size_t i = 0; i < 3; ++i) t[i] = read_transform(p[i], index_path("positions", i));
     return geom::synthesize_rr(t, "positions");
@@ -73,11 +73,11 @@ geom::RRSynthesis synthesize_task(const json& in) {
   if (screws) {
     const json& s = in["relative_screws"];
     if (!s.is_array() || s.size() != 2)
-      throw geom::InputError("relative_screws", "expected an array of 2 displacements (S12, S13)");
+      throw core::InputError("relative_screws", "expected an array of 2 displacements (S12, S13)");
     return geom::synthesize_rr(read_displacement(s[0], "relative_screws[0]"),
                                read_displacement(s[1], "relative_screws[1]"), "relative_screws");
   }
-  throw geom::InputError("input", "missing: give \"positions\" or \"relative_screws\"");
+  throw core::InputError("input", "missing: give \"positions\" or \"relative_screws\"");
 }
 
 json compute_synth(const json& in) { return synthesis_json(synthesize_task(in)); }

@@ -18,22 +18,22 @@ constexpr long long kMaxGenerators = 100000;
 std::vector<double> requested_alphas(const json& in) {
   std::vector<double> out;
   if (in.contains("alphas") && in.contains("samples"))
-    throw geom::InputError("samples", "give either \"alphas\" or \"samples\", not both");
+    throw core::InputError("samples", "give either \"alphas\" or \"samples\", not both");
   if (in.contains("alphas")) {
     const json& a = in["alphas"];
     if (!a.is_array() || a.size() > kMaxGenerators)
-      throw geom::InputError("alphas", "expected an array of at most " + std::to_string(kMaxGenerators) +
+      throw core::InputError("alphas", "expected an array of at most " + std::to_string(kMaxGenerators) +
                                            " angles in degrees");
     for (std::size_t i = 0; i < a.size(); ++i) {
       const double deg = read_number(a[i], index_path("alphas", i));
-      if (std::abs(deg) > 180.0) throw geom::InputError(index_path("alphas", i), "outside [-180, 180] degrees");
+      if (std::abs(deg) > 180.0) throw core::InputError(index_path("alphas", i), "outside [-180, 180] degrees");
       out.push_back(deg / kDeg);
     }
   }
   if (in.contains("samples")) {
     const json& s = in["samples"];
     if (!s.is_number_integer() || s.get<long long>() < 1 || s.get<long long>() > kMaxGenerators)
-      throw geom::InputError("samples", "expected an integer from 1 to " + std::to_string(kMaxGenerators));
+      throw core::InputError("samples", "expected an integer from 1 to " + std::to_string(kMaxGenerators));
     const long long n = s.get<long long>();
     for (long long k = 0; k < n; ++k) out.push_back(-M_PI + 2.0 * M_PI * static_cast<double>(k) / n);
   }

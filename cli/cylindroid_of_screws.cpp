@@ -15,7 +15,7 @@ int read_samples(const json& in) {
   if (!in.contains("samples")) return 0;
   const json& j = in["samples"];
   if (!j.is_number_integer() || j.get<long long>() < 1 || j.get<long long>() > kMaxSamples)
-    throw geom::InputError("samples", "expected an integer from 1 to " + std::to_string(kMaxSamples));
+    throw core::InputError("samples", "expected an integer from 1 to " + std::to_string(kMaxSamples));
   return j.get<int>();
 }
 }  // namespace
@@ -23,7 +23,7 @@ int read_samples(const json& in) {
 json compute_cylindroid_of_screws(const json& in) {
   check_keys(in, "", {"screws", "samples"});
   const json& js = in["screws"];
-  if (!js.is_array() || js.size() != 2) throw geom::InputError("screws", "expected an array of two screws");
+  if (!js.is_array() || js.size() != 2) throw core::InputError("screws", "expected an array of two screws");
   const geom::Screw a = read_screw(js[0], "screws[0]");  // in order, so the first bad one is named
   const geom::Screw b = read_screw(js[1], "screws[1]");
   const auto c = geom::TwoScrewCylindroid::from_screws(a, b, "screws");

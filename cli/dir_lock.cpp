@@ -10,7 +10,7 @@
 #include <string>
 #include <system_error>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::cli {
 
@@ -38,13 +38,13 @@ DirLock::DirLock(const std::filesystem::path& dir) : path_(dir / kLockName) {
   for (int attempt = 0; attempt < 64; ++attempt) {
     const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
     if (fd < 0 && errno == ENOENT) throw std::system_error(errno, std::generic_category(), path_.string());
-    if (fd < 0) throw geom::InputError(field, std::string("cannot write here (") + std::strerror(errno) + ")");
+    if (fd < 0) throw core::InputError(field, std::string("cannot write here (") + std::strerror(errno) + ")");
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int why = errno;
       const std::string holder = holder_of(fd);
       ::close(fd);
-      if (why == EWOULDBLOCK) throw geom::InputError(field, "another screwmesh run is writing here" + holder);
-      throw geom::InputError(field, std::string("cannot lock ") + kLockName + " (" + std::strerror(why) + ")");
+      if (why == EWOULDBLOCK) throw core::InputError(field, "another screwmesh run is writing here" + holder);
+      throw core::InputError(field, std::string("cannot lock ") + kLockName + " (" + std::strerror(why) + ")");
     }
     if (!still_named(fd, path_)) {
       ::close(fd);
@@ -57,7 +57,7 @@ DirLock::DirLock(const std::filesystem::path& dir) : path_(dir / kLockName) {
     fd_ = fd;
     return;
   }
-  throw geom::InputError(field, "the lock file keeps changing under this run");
+  throw core::InputError(field, "the lock file keeps changing under this run");
 }
 
 DirLock::~DirLock() {

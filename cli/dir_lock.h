@@ -11,7 +11,7 @@ inline constexpr const char* kLockName = ".screwmesh-lock";
 
 class DirLock {
  public:
-  // Locks dir, which must exist. Throws geom::InputError naming dir when another run holds the
+  // Locks dir, which must exist. Throws core::InputError naming dir when another run holds the
   // lock (with its process id) or the lock file cannot be made (a read-only DIR); throws
   // std::system_error with ENOENT when dir vanished under it (a failed run removing the DIR it made).
   explicit DirLock(const std::filesystem::path& dir);

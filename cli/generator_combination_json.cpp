@@ -14,7 +14,7 @@ constexpr double kDeg = 180.0 / M_PI;
 
 // Two numbers at path, as an array.
 std::array<double, 2> read_pair(const json& j, const std::string& path) {
-  if (!j.is_array() || j.size() != 2) throw geom::InputError(path, "expected an array of two numbers");
+  if (!j.is_array() || j.size() != 2) throw core::InputError(path, "expected an array of two numbers");
   return {read_number(j[0], index_path(path, 0)), read_number(j[1], index_path(path, 1))};
 }
 
@@ -23,12 +23,12 @@ std::array<double, 2> read_pair(const json& j, const std::string& path) {
 json combine_generators_json(const geom::FiniteScrewCylindroid& f, const json& c, const std::string& p) {
   check_keys(c, p, {"alphas", "slopes", "mu", "r4"});
   if (c.contains("alphas") == c.contains("slopes"))
-    throw geom::InputError(p, "give the two generators by exactly one of \"alphas\" (degrees) or \"slopes\" (e, eq. 20)");
+    throw core::InputError(p, "give the two generators by exactly one of \"alphas\" (degrees) or \"slopes\" (e, eq. 20)");
   std::array<double, 2> alpha{};
   if (c.contains("alphas")) {
     const auto deg = read_pair(c["alphas"], child_path(p, "alphas"));
     for (int i = 0; i < 2; ++i) {
-      if (std::abs(deg[i]) > 180.0) throw geom::InputError(index_path(child_path(p, "alphas"), i), "outside [-180, 180] degrees");
+      if (std::abs(deg[i]) > 180.0) throw core::InputError(index_path(child_path(p, "alphas"), i), "outside [-180, 180] degrees");
       alpha[i] = deg[i] / kDeg;
     }
   } else {
@@ -41,7 +41,7 @@ json combine_generators_json(const geom::FiniteScrewCylindroid& f, const json& c
   geom::GeneratorCombination g;
   try {
     g = geom::combine_generators(f, alpha[0], mu[0], alpha[1], mu[1], r4);
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     throw rerooted(e, p, "mu");
   }
   return {{"alphas_deg", {alpha[0] * kDeg, alpha[1] * kDeg}},

@@ -15,10 +15,11 @@
 #include "screwmesh/export/mesh_format.h"
 #include "screwmesh/export/write_mesh.h"
 #include "screwmesh/export/write_part_files.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/raytrace/figure.h"
 #include "side_by_side.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::cli {
 
@@ -32,7 +33,7 @@ struct InvalidMeshError : std::runtime_error {
 };
 
 // Why the part is not a valid solid, or "" when it is.
-std::string invalidity(const geom::Part& part) {
+std::string invalidity(const core::Part& part) {
   const mesh::MeshValidity v = mesh::check_mesh(part.mesh);
   if (v.closed && v.manifold && v.outward && !v.self_intersecting && v.volume > 0.0 && v.degenerate_faces == 0)
     return "";
@@ -46,39 +47,39 @@ std::string invalidity(const geom::Part& part) {
 // Checks every part (in parallel) and refuses the first invalid one in the model's order, so
 // that the message does not depend on which thread finished first.
 void require_valid(const Model& model) {
-  std::vector<const geom::Part*> all;
+  std::vector<const core::Part*> all;
   for (const auto* list : {&model.parts, &model.assembly})
-    for (const geom::Part& p : *list) all.push_back(&p);
+    for (const core::Part& p : *list) all.push_back(&p);
   std::vector<std::string> why(all.size());
   tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) { why[i] = invalidity(*all[i]); });
   for (const std::string& w : why)
     if (!w.empty()) throw InvalidMeshError(w);
 }
 
-std::vector<io::MeshFormat> formats_of(const RunSpec& spec) {
-  std::vector<io::MeshFormat> out;
-  for (const std::string& f : spec.formats) out.push_back(*io::parse_format(f));
+std::vector<export_::MeshFormat> formats_of(const RunSpec& spec) {
+  std::vector<export_::MeshFormat> out;
+  for (const std::string& f : spec.formats) out.push_back(*export_::parse_format(f));
   return out;
 }
 
 json output_row(const fs::path& root, const fs::path& path, const std::string& part,
-                io::MeshFormat f, std::size_t triangles) {
+                export_::MeshFormat f, std::size_t triangles) {
   return {{"path", fs::relative(path, root).string()}, {"part", part},
-          {"format", std::string(io::format_name(f))}, {"triangles", triangles}, {"valid", true}};
+          {"format", std::string(export_::format_name(f))}, {"triangles", triangles}, {"valid", true}};
 }
 
 // Every solid checked, then written in every format; rows for the manifest.
 json export_stage(const RunSpec& spec, const Model& model, const fs::path& root) {
   require_valid(model);
   const auto formats = formats_of(spec);
-  io::AtomicOutput out;
+  export_::AtomicOutput out;
   json rows = json::array();
-  for (const auto& w : io::write_part_files(model.parts, root, formats, "", out))
+  for (const auto& w : export_::write_part_files(model.parts, root, formats, "", out))
     rows.push_back(output_row(root, w.path, w.part, w.format, w.triangles));
   if (!model.assembly.empty()) {
-    for (const io::MeshFormat f : formats) {
-      const fs::path path = root / io::file_name("assembly", f);
-      rows.push_back(output_row(root, path, "assembly", f, io::write_mesh(model.assembly, path, f, out)));
+    for (const export_::MeshFormat f : formats) {
+      const fs::path path = root / export_::file_name("assembly", f);
+      rows.push_back(output_row(root, path, "assembly", f, export_::write_mesh(model.assembly, path, f, out)));
     }
   }
   out.commit();
@@ -91,7 +92,7 @@ json export_stage(const RunSpec& spec, const Model& model, const fs::path& root)
   for (const auto& [name, scene] : model.scenes) known += ", " + name;
   for (const auto& [name, motion] : model.motions)
     if (!model.scenes.count(name)) known += ", " + name;
-  throw geom::InputError(field + ".preset", "\"" + f.preset + "\" is not one of " + known);
+  throw core::InputError(field + ".preset", "\"" + f.preset + "\" is not one of " + known);
 }
 
 // The scene a preset shows: one the geometry stage made, or "parts" (every solid).
@@ -149,7 +150,7 @@ json figure_stage(const RunSpec& spec, const Model& model, const fs::path& root,
       for (const fs::path& path : raytrace::write_sequence(sequence_frames(f, frames, motion->second), dir, f.name))
         row(path, f);
     } else if (still) {
-      throw geom::InputError(field + ".frames", "preset \"" + f.preset + "\" does not move");
+      throw core::InputError(field + ".frames", "preset \"" + f.preset + "\" does not move");
     } else {
       refuse_preset(f, model, field);
     }
@@ -203,7 +204,7 @@ JobOutcome run_job(const std::string& spec_path, const fs::path& out_dir, const 
   JobOutcome o;
   try {
     o = run_stages(spec_path, out_dir, progress);
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     o = {spec_path, out_dir, 2, e.what(), 0, 0};
   } catch (const InvalidMeshError& e) {
     o = {spec_path, out_dir, 3, e.what(), 0, 0};

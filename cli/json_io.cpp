@@ -9,11 +9,12 @@
 #include <sstream>
 #include <vector>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::cli {
 
-using geom::InputError;
+using core::InputError;
 using geom::Vec3;
 
 std::string child_path(const std::string& path, const std::string& key) {

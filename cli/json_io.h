@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "screwmesh/geom/finite_screw.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/screw.h"
 
 namespace screwmesh::cli {
@@ -25,7 +25,7 @@ std::string index_path(const std::string& path, std::size_t i);
 // e re-rooted under `parent`, for an error thrown by code that reads a sub-object: its field
 // ("mu") becomes child_path(parent, field) ("combine.mu"); one that names no field gets
 // child_path(parent, unnamed). The reason is kept.
-geom::InputError rerooted(const geom::InputError& e, const std::string& parent, const std::string& unnamed);
+core::InputError rerooted(const core::InputError& e, const std::string& parent, const std::string& unnamed);
 
 // Parses text as JSON; a syntax error names source and byte offset.
 json parse_json(const std::string& text, const std::string& source);

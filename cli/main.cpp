@@ -6,7 +6,7 @@
 
 #include "command.h"
 #include "json_io.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 #ifndef SCREWMESH_VERSION
 #define SCREWMESH_VERSION "unknown"
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     if (!b->sub->parsed()) continue;
     try {
       return b->cmd->run(b->inv);
-    } catch (const screwmesh::geom::InputError& e) {
+    } catch (const screwmesh::core::InputError& e) {
       return fail(2, e.what());
     } catch (const std::exception& e) {
       return fail(1, e.what());

@@ -8,7 +8,7 @@
 
 #include "json_io.h"
 #include "run_spec.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 #include "screwmesh/raytrace/figure.h"
 
@@ -16,8 +16,8 @@ namespace screwmesh::cli {
 
 struct Model {
   json report;                    // the exact numbers (report.json), in the input's unit
-  std::vector<geom::Part> parts;  // the solids, in millimetres, each checked and exported alone
-  std::vector<geom::Part> assembly;  // when not empty: parts checked and exported together as "assembly"
+  std::vector<core::Part> parts;  // the solids, in millimetres, each checked and exported alone
+  std::vector<core::Part> assembly;  // when not empty: parts checked and exported together as "assembly"
   double scale_mm = 1.0;          // millimetres per input length unit
   // Figure scenes by preset name: geometry, lines and view; the job adds size and look.
   std::map<std::string, raytrace::Figure> scenes;

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "model.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "subcommands.h"
 
 namespace screwmesh::cli {
@@ -29,17 +29,17 @@ void require_bounded(const RunSpec& spec, double size_mm) {
   const double ratio = size_mm / spec.chordal_error_mm;
   if (!(ratio <= kMaxSizeOverChordalError)) {
     const bool by_scale = spec.scale_mm > 0.0 && spec.chordal_error_mm == RunSpec{}.chordal_error_mm;
-    throw geom::InputError(by_scale ? "scale_mm" : "chordal_error_mm",
+    throw core::InputError(by_scale ? "scale_mm" : "chordal_error_mm",
                            "a model " + sci(size_mm) + " mm across at a chordal error of " + sci(spec.chordal_error_mm) +
                                " mm would need about " + sci(estimated_triangles(ratio)) +
                                " triangles; the limit is 2e+06 (chordal error at least size / 40000 = " +
                                sci(size_mm / kMaxSizeOverChordalError) + " mm)");
   }
   if (spec.thickness_mm > 0.25 * size_mm)
-    throw geom::InputError("thickness_mm", sci(spec.thickness_mm) + " mm on a model " + sci(size_mm) +
+    throw core::InputError("thickness_mm", sci(spec.thickness_mm) + " mm on a model " + sci(size_mm) +
                                                " mm across: at most a quarter of its size, " + sci(0.25 * size_mm) + " mm");
   if (spec.clearance_mm > 0.1 * size_mm)
-    throw geom::InputError("clearance_mm", sci(spec.clearance_mm) + " mm on a model " + sci(size_mm) +
+    throw core::InputError("clearance_mm", sci(spec.clearance_mm) + " mm on a model " + sci(size_mm) +
                                                " mm across: at most a tenth of its size, " + sci(0.1 * size_mm) + " mm");
 }
 

@@ -38,7 +38,7 @@ void add_surface_solids(const RunSpec& spec, const mesh::RuledSurface& s, const 
       o.chordal_error = spec.chordal_error_mm;
       m.parts.push_back({"cylindroid-strings", mesh::conoid_string_model(s, nodal, o), kStringColor});
     } else {
-      throw geom::InputError("solids", "\"" + solid + "\" needs a three-position task");
+      throw core::InputError("solids", "\"" + solid + "\" needs a three-position task");
     }
   }
 }
@@ -67,7 +67,7 @@ Model line_displacement_model(const RunSpec& spec) {
 Model screws_model(const RunSpec& spec) {
   Model m;
   m.report["cylindroid"] = compute_cylindroid(json{{"screws", spec.task}});
-  if (!spec.task.is_array() || spec.task.size() != 2) throw geom::InputError("task.screws", "expected two screws");
+  if (!spec.task.is_array() || spec.task.size() != 2) throw core::InputError("task.screws", "expected two screws");
   const auto c = geom::TwoScrewCylindroid::from_screws(read_screw(spec.task[0], "task.screws[0]"),
                                                        read_screw(spec.task[1], "task.screws[1]"));
   const double reach = kReach * std::max(c.amplitude, 1e-3 * std::max(1.0, (c.foot_a - c.foot_b).norm()));
@@ -76,7 +76,7 @@ Model screws_model(const RunSpec& spec) {
   const double t = reach * m.scale_mm;
   const mesh::RuledSurface s = mesh::cylindroid_surface(mm.principal_frame, mm.amplitude, -0.5 * M_PI, 0.5 * M_PI, -t, t);
   add_surface_solids(spec, s, mesh::cylindroid_nodal_line(mm.principal_frame), m);
-  const geom::TriangleMesh shown = mesh::ruled_surface_mesh(s, spec.chordal_error_mm);
+  const core::TriangleMesh shown = mesh::ruled_surface_mesh(s, spec.chordal_error_mm);
   m.scenes["perez-gracia-fig3.1"] = raytrace::two_screw_cylindroid_figure(mm, shown, t);
   m.scenes["perez-gracia-fig3.2"] = m.scenes["cylindroid"] = raytrace::principal_axes_figure(mm, shown, t);
   return m;

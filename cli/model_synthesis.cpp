@@ -16,6 +16,7 @@
 #include "screwmesh/raytrace/perez_gracia_figures.h"
 #include "side_by_side.h"
 #include "subcommands.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::cli {
 
@@ -39,8 +40,8 @@ bool figures_need_links(const RunSpec& spec) {
   });
 }
 
-std::vector<geom::Part> link_parts(const std::array<geom::TriangleMesh, 4>& links) {
-  std::vector<geom::Part> out;
+std::vector<core::Part> link_parts(const std::array<core::TriangleMesh, 4>& links) {
+  std::vector<core::Part> out;
   for (int i = 0; i < 4; ++i) out.push_back({"link-" + std::to_string(i + 1), links[i], kLinkColors[i]});
   return out;
 }
@@ -71,7 +72,7 @@ template <class F>
 auto under_task(const RunSpec& spec, F read) {
   try {
     return read();
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     throw rerooted(e, "task", spec.task_kind);
   }
 }
@@ -80,12 +81,12 @@ auto under_task(const RunSpec& spec, F read) {
 // them), and the linkage's motion. `size` is the longest link (mm).
 void add_figures(Model& m, const geom::RRSynthesis& syn, const geom::BennettLinkage& linkage,
                  const mesh::RuledSurface& surface, const mesh::BennettLinkParts& links,
-                 const std::array<geom::TriangleMesh, 4>& posed_links, const geom::BennettPose& assembled,
+                 const std::array<core::TriangleMesh, 4>& posed_links, const geom::BennettPose& assembled,
                  const geom::BennettPose& pose, double size, double chordal_error) {
   const double reach = 1.2 * size;
   const geom::TwoScrewCylindroid c = scaled_cylindroid(syn.cylindroid, m.scale_mm);
-  const geom::TriangleMesh shown = mesh::ruled_surface_mesh(surface, chordal_error);
-  const std::vector<geom::Part> posed = links.links[0].empty() ? std::vector<geom::Part>{} : link_parts(posed_links);
+  const core::TriangleMesh shown = mesh::ruled_surface_mesh(surface, chordal_error);
+  const std::vector<core::Part> posed = links.links[0].empty() ? std::vector<core::Part>{} : link_parts(posed_links);
   using namespace raytrace;
   auto& s = m.scenes;
   s["perez-gracia-fig2.6"] = constraint_manifold_figure(linkage, c, shown, reach);
@@ -103,7 +104,7 @@ void add_figures(Model& m, const geom::RRSynthesis& syn, const geom::BennettLink
   const auto linkage_at = [linkage, parts, c, reach](double theta) {
     const geom::BennettPose p = linkage.at(linkage.reference_angle + theta);
     const bool solid = !parts->links[0].empty();
-    Figure f = bennett_linkage_figure(p, solid ? link_parts(mesh::posed_links(*parts, p.axes)) : std::vector<geom::Part>{},
+    Figure f = bennett_linkage_figure(p, solid ? link_parts(mesh::posed_links(*parts, p.axes)) : std::vector<core::Part>{},
                                       c, reach);
     f.name = "bennett-motion";
     return f;
@@ -141,7 +142,7 @@ Model build_synthesis_model(const RunSpec& spec) {
   double angle_deg = std::isnan(spec.assembly_angle_deg) ? 0.0 : spec.assembly_angle_deg;
   mesh::BennettLinkParts links;
   json sweep;
-  geom::TriangleMesh cylindroid_solid;
+  core::TriangleMesh cylindroid_solid;
   // The links with their collision sweep, and the cylindroid's solid: independent, so side by side.
   side_by_side(
       [&] {
@@ -159,7 +160,7 @@ Model build_synthesis_model(const RunSpec& spec) {
         cylindroid_solid = mesh::conoid_solid(surface, mesh::cylindroid_nodal_line(surface.frame), o);
       });
   const geom::BennettPose assembled = linkage.at(linkage.reference_angle + angle_deg * kDeg);
-  const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<geom::TriangleMesh, 4>{};
+  const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<core::TriangleMesh, 4>{};
   const double rod = std::max(0.012 * k * std::max(unit.a, unit.b), 0.6);
   for (const std::string& solid : spec.solids) {
     if (solid == "cylindroid") {
@@ -176,7 +177,7 @@ Model build_synthesis_model(const RunSpec& spec) {
       m.report["assembly"] = sweep;
       m.report["assembly"]["input_angle_deg"] = angle_deg;  // from the build pose (position 1)
     } else {
-      throw geom::InputError("solids", "\"" + solid + "\" needs a cylindroid task");
+      throw core::InputError("solids", "\"" + solid + "\" needs a cylindroid task");
     }
   }
 

@@ -9,7 +9,7 @@
 #include <system_error>
 
 #include "earlier_output.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::cli {
 
@@ -71,10 +71,10 @@ void OutputFolder::make_dirs() {
   for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
     std::error_code ec;
     if (fs::create_directory(*it, ec)) made_.push_back(*it);
-    else if (ec) throw geom::InputError(field, "cannot make " + it->string() + " (" + ec.message() + ")");
+    else if (ec) throw core::InputError(field, "cannot make " + it->string() + " (" + ec.message() + ")");
   }
   std::error_code ec;
-  if (!fs::is_directory(fs::status(dir_, ec))) throw geom::InputError(field, "is not a folder");
+  if (!fs::is_directory(fs::status(dir_, ec))) throw core::InputError(field, "is not a folder");
 }
 
 // Locks DIR; when a failed run removed the DIR it had made between our mkdir and our lock, again.
@@ -85,7 +85,7 @@ void OutputFolder::lock() {
       lock_.emplace(dir_);
       return;
     } catch (const std::system_error& e) {
-      if (attempt >= 16) throw geom::InputError("--out " + dir_.string(), "keeps vanishing");
+      if (attempt >= 16) throw core::InputError("--out " + dir_.string(), "keeps vanishing");
     }
   }
 }
@@ -112,7 +112,7 @@ void OutputFolder::roll_back() {
 void OutputFolder::refuse_what_is_in_the_way(const std::string& when) const {
   const fs::path own = staging_.empty() ? fs::path() : staging_.filename();
   const std::string why = layout_ == Layout::single ? single_in_the_way(dir_, own) : batch_in_the_way(dir_, own);
-  if (!why.empty()) throw geom::InputError("--out " + dir_.string(), why + when + "; nothing was changed");
+  if (!why.empty()) throw core::InputError("--out " + dir_.string(), why + when + "; nothing was changed");
 }
 
 bool OutputFolder::commit(const std::vector<std::string>& names, const std::function<bool()>& keep_going) {

@@ -2,7 +2,7 @@
 // OutputFolder: the folder `screwmesh run` writes, kept to CONTRACT "The output folder".
 //
 // Construction makes DIR (and the parents it lacks), locks it (DirLock), finishes or undoes what
-// a killed run left there, refuses DIR (geom::InputError, exit 2) unless it is empty or holds an
+// a killed run left there, refuses DIR (core::InputError, exit 2) unless it is empty or holds an
 // earlier run's output, and makes the run's staging folder inside DIR — the same file system, so
 // that every later move is a rename(2) that cannot fail with EXDEV, whatever DIR is mounted on.
 //
@@ -35,7 +35,7 @@ class OutputFolder {
   // single: DIR is one run's output; batch: DIR holds one such folder per spec.
   enum class Layout { single, batch };
 
-  // Prepares dir as above; throws geom::InputError naming "--out DIR" when it is refused.
+  // Prepares dir as above; throws core::InputError naming "--out DIR" when it is refused.
   OutputFolder(const std::filesystem::path& dir, Layout layout);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
@@ -49,7 +49,7 @@ class OutputFolder {
   // Moves the staged entries `names` into DIR (single: every staged entry, replacing all of the
   // earlier output; batch: the folders of the jobs that succeeded, each replacing its namesake).
   // Returns false, with DIR as it was, when keep_going() says no before the point of no return;
-  // throws std::runtime_error, with DIR as it was, when a move fails, and geom::InputError when
+  // throws std::runtime_error, with DIR as it was, when a move fails, and core::InputError when
   // DIR was given something else than an earlier output while the run worked.
   // Test hook: SCREWMESH_TEST_FAIL_COMMIT_STEP=K makes the K-th move fail (rollback is tested).
   bool commit(const std::vector<std::string>& names, const std::function<bool()>& keep_going);
@@ -62,7 +62,7 @@ class OutputFolder {
   void lock();
   void move(const std::filesystem::path& from, const std::filesystem::path& to);
   void roll_back();
-  // Throws geom::InputError naming what in DIR is not an earlier output; `when` is added to it.
+  // Throws core::InputError naming what in DIR is not an earlier output; `when` is added to it.
   void refuse_what_is_in_the_way(const std::string& when) const;
 
   std::filesystem::path dir_;

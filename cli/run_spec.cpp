@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::cli {
 
-using geom::InputError;
+using core::InputError;
 
 const std::vector<std::string>& task_kinds() {
   static const std::vector<std::string> kinds = {"positions", "relative_screws", "line_displacement",

@@ -3,7 +3,7 @@
 #include "command.h"
 #include "json_io.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/rr_synthesis.h"
 
 namespace screwmesh::cli {

@@ -7,8 +7,9 @@
 
 #include "crease_vertices.h"
 #include "float_precision.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 void set_face(aiFace& face, unsigned a, unsigned b, unsigned c) {
@@ -17,7 +18,7 @@ void set_face(aiFace& face, unsigned a, unsigned b, unsigned c) {
 }
 
 // One output vertex per position and normal (crease_vertices.h).
-void fill_crease(const geom::TriangleMesh& m, double scale, aiMesh& out) {
+void fill_crease(const core::TriangleMesh& m, double scale, aiMesh& out) {
   const CreaseVertices cv = crease_vertices(m, scale);
   const auto nv = unsigned(cv.positions.size()), nt = unsigned(cv.triangles.size());
   out.mNumVertices = nv;
@@ -32,7 +33,7 @@ void fill_crease(const geom::TriangleMesh& m, double scale, aiMesh& out) {
   for (unsigned t = 0; t < nt; ++t) set_face(out.mFaces[t], cv.triangles[t][0], cv.triangles[t][1], cv.triangles[t][2]);
 }
 
-aiMaterial* make_material(const geom::Part& part) {
+aiMaterial* make_material(const core::Part& part) {
   auto* mat = new aiMaterial;
   const aiString name(part.name);
   mat->AddProperty(&name, AI_MATKEY_NAME);
@@ -49,7 +50,7 @@ aiMaterial* make_material(const geom::Part& part) {
 
 }  // namespace
 
-std::unique_ptr<aiScene> make_assimp_scene(std::span<const geom::Part> parts, const std::string& root_name,
+std::unique_ptr<aiScene> make_assimp_scene(std::span<const core::Part> parts, const std::string& root_name,
                                            double units_per_mm) {
   auto scene = std::make_unique<aiScene>();
   const auto n = unsigned(parts.size());
@@ -84,4 +85,4 @@ std::unique_ptr<aiScene> make_assimp_scene(std::span<const geom::Part> parts, co
   return scene;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -7,14 +7,14 @@
 
 #include <assimp/scene.h>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // parts: already through remove_degenerate_triangles, names unique and non-empty.
 // units_per_mm: the file's length unit per millimetre. Vertices are shared where the surface is
 // smooth and split at creases (crease_vertices.h), each with its normal.
-std::unique_ptr<aiScene> make_assimp_scene(std::span<const geom::Part> parts, const std::string& root_name,
+std::unique_ptr<aiScene> make_assimp_scene(std::span<const core::Part> parts, const std::string& root_name,
                                            double units_per_mm);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

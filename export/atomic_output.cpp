@@ -7,7 +7,7 @@
 
 #include "screwmesh/export/export_error.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace fs = std::filesystem;
 
 AtomicOutput::~AtomicOutput() {
@@ -56,4 +56,4 @@ void AtomicOutput::discard() noexcept {
   committed_ = true;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -7,7 +7,7 @@
 
 #include "screwmesh/geom/vec.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // c in [0, 1] (clamped) to 0..255, rounded to nearest.
 inline std::uint8_t colour_channel(double c) { return std::uint8_t(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); }
@@ -17,4 +17,4 @@ inline std::array<std::uint8_t, 3> colour_channels(const geom::Vec3& rgb) {
   return {colour_channel(rgb.x()), colour_channel(rgb.y()), colour_channel(rgb.z())};
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

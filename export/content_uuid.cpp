@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 // splitmix64's finaliser: every input bit reaches every output bit.
@@ -40,4 +40,4 @@ std::string content_uuid(std::string_view content) {
   return text;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

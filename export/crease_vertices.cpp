@@ -5,8 +5,9 @@
 #include <utility>
 
 #include "float_precision.h"
+#include "screwmesh/geom/vec.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 using geom::Vec3;
@@ -19,7 +20,7 @@ struct FaceGeometry {
   std::vector<std::array<double, 3>> angle;
 };
 
-FaceGeometry face_geometry(const geom::TriangleMesh& m, double scale) {
+FaceGeometry face_geometry(const core::TriangleMesh& m, double scale) {
   FaceGeometry g{std::vector<Vec3>(m.triangles.size()), std::vector<std::array<double, 3>>(m.triangles.size())};
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     Vec3 p[3];
@@ -38,7 +39,7 @@ struct VertexCorners {
   std::vector<std::uint32_t> start, corners;
 };
 
-VertexCorners vertex_corners(const geom::TriangleMesh& m) {
+VertexCorners vertex_corners(const core::TriangleMesh& m) {
   VertexCorners vc{std::vector<std::uint32_t>(m.vertices.size() + 1, 0), std::vector<std::uint32_t>(3 * m.triangles.size())};
   for (const auto& t : m.triangles)
     for (std::uint32_t v : t) ++vc.start[v + 1];
@@ -51,7 +52,7 @@ VertexCorners vertex_corners(const geom::TriangleMesh& m) {
 
 }  // namespace
 
-CreaseVertices crease_vertices(const geom::TriangleMesh& m, double scale) {
+CreaseVertices crease_vertices(const core::TriangleMesh& m, double scale) {
   const double cos_crease = std::cos(kCreaseAngleDeg * std::numbers::pi / 180.0);
   const FaceGeometry g = face_geometry(m, scale);
   const VertexCorners vc = vertex_corners(m);
@@ -82,4 +83,4 @@ CreaseVertices crease_vertices(const geom::TriangleMesh& m, double scale) {
   return out;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 struct CreaseVertices {
   std::vector<std::array<float, 3>> positions;  // file units (mm · scale), rounded to float
@@ -22,6 +22,6 @@ inline constexpr double kCreaseAngleDeg = 30.0;
 // are distinct normals among its corners; a corner's normal averages, weighted by corner angle,
 // the faces around its vertex within kCreaseAngleDeg of its own face. Vertices come in order of
 // first use, so the output depends on mesh alone. mesh: no triangle repeats an index.
-CreaseVertices crease_vertices(const geom::TriangleMesh& mesh, double scale);
+CreaseVertices crease_vertices(const core::TriangleMesh& mesh, double scale);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

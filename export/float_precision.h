@@ -6,7 +6,7 @@
 // facet normal computed from such "stored" corners is then not the normal of the stored facet.
 #include "screwmesh/geom/vec.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // x rounded to float, as a float that must exist: no folding of the rounding away.
 inline float stored_float(double x) {
@@ -25,4 +25,4 @@ inline geom::Vec3 stored_as_float(const geom::Vec3& p, double scale = 1.0) {
   return geom::Vec3(stored_as_float(p.x() * scale), stored_as_float(p.y() * scale), stored_as_float(p.z() * scale));
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // A checked accessor: element i starts at data + i * stride and holds `components` values of
 // componentType (5121 ubyte, 5123 ushort, 5125 uint, 5126 float).
@@ -27,9 +27,9 @@ std::uint64_t gltf_natural(const nlohmann::json& j, const std::string& what, con
 
 // accessors[index] of doc over bin (the BIN chunk, buffer 0), required to be of `type`
 // ("SCALAR", "VEC3") and, when float_only, of float components (else of unsigned integers).
-// Throws geom::InputError(where, why) naming the accessor: a missing bufferView, a sparse
+// Throws core::InputError(where, why) naming the accessor: a missing bufferView, a sparse
 // accessor, a buffer other than the BIN chunk, ranges beyond the view or the buffer.
 GltfAccessor gltf_accessor(const nlohmann::json& doc, std::string_view bin, std::uint64_t index,
                            const char* type, bool float_only, const std::string& where);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

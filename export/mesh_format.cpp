@@ -5,7 +5,7 @@
 #include <cctype>
 #include <string>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 constexpr std::array kFormats = {MeshFormat::stl_binary, MeshFormat::stl_ascii, MeshFormat::obj,
@@ -61,4 +61,4 @@ double file_units_per_millimetre(const std::filesystem::path& path) {
   return ext == ".glb" || ext == ".gltf" ? 1e-3 : 1.0;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 std::optional<double> millimetres_per_3mf_unit(std::string_view unit) {
   static constexpr std::pair<std::string_view, double> kUnits[] = {
@@ -12,4 +12,4 @@ std::optional<double> millimetres_per_3mf_unit(std::string_view unit) {
   return std::nullopt;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

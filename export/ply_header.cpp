@@ -3,9 +3,9 @@
 #include <optional>
 
 #include "read_text.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 std::optional<PlyType> parse_type(std::string_view w) {
@@ -34,7 +34,7 @@ int role_of(std::string_view element, std::string_view name, bool is_list) {
 
 PlyType type_or_throw(std::string_view w, std::size_t line, const std::string& where) {
   const auto t = parse_type(w);
-  if (!t) throw geom::InputError(where, "PLY header line " + std::to_string(line) + ": unknown type '" + std::string(w.substr(0, 40)) + "'");
+  if (!t) throw core::InputError(where, "PLY header line " + std::to_string(line) + ": unknown type '" + std::string(w.substr(0, 40)) + "'");
   return *t;
 }
 
@@ -47,12 +47,12 @@ PlyProperty parse_property(std::string_view line, std::string_view element, std:
     p.is_list = true;
     p.count_type = type_or_throw(next_word(line, at), n, where);
     if (p.count_type == PlyType::f32 || p.count_type == PlyType::f64)
-      throw geom::InputError(where, "PLY header line " + std::to_string(n) + ": a list counted by a float type");
+      throw core::InputError(where, "PLY header line " + std::to_string(n) + ": a list counted by a float type");
     w = next_word(line, at);
   }
   p.type = type_or_throw(w, n, where);
   p.name = std::string(next_word(line, at));
-  if (p.name.empty()) throw geom::InputError(where, "PLY header line " + std::to_string(n) + ": a property without a name");
+  if (p.name.empty()) throw core::InputError(where, "PLY header line " + std::to_string(n) + ": a property without a name");
   p.role = role_of(element, p.name, p.is_list);
   return p;
 }
@@ -64,7 +64,7 @@ PlyFormat parse_format(std::string_view line, std::size_t n, const std::string& 
   if (f == "ascii") return PlyFormat::ascii;
   if (f == "binary_little_endian") return PlyFormat::binary_little_endian;
   if (f == "binary_big_endian") return PlyFormat::binary_big_endian;
-  throw geom::InputError(where, "PLY header line " + std::to_string(n) + ": unknown format '" + std::string(f.substr(0, 40)) + "'");
+  throw core::InputError(where, "PLY header line " + std::to_string(n) + ": unknown format '" + std::string(f.substr(0, 40)) + "'");
 }
 
 }  // namespace
@@ -86,7 +86,7 @@ std::uint64_t PlyElement::min_record_bytes(PlyFormat f) const {
 }
 
 PlyHeader read_ply_header(std::string_view bytes, const std::string& where) {
-  if (!bytes.starts_with("ply\n") && !bytes.starts_with("ply\r\n")) throw geom::InputError(where, "not a PLY file: no 'ply' line first");
+  if (!bytes.starts_with("ply\n") && !bytes.starts_with("ply\r\n")) throw core::InputError(where, "not a PLY file: no 'ply' line first");
   PlyHeader h;
   std::size_t at = 0;
   next_line(bytes, at);
@@ -96,7 +96,7 @@ PlyHeader read_ply_header(std::string_view bytes, const std::string& where) {
     std::size_t w = 0;
     const std::string_view keyword = next_word(line, w);
     if (keyword == "end_header") {
-      if (!has_format) throw geom::InputError(where, "PLY header without a format line");
+      if (!has_format) throw core::InputError(where, "PLY header without a format line");
       h.body_offset = at;
       return h;
     }
@@ -106,16 +106,16 @@ PlyHeader read_ply_header(std::string_view bytes, const std::string& where) {
       e.name = std::string(next_word(line, w));
       const auto count = parse_integer(next_word(line, w));
       if (e.name.empty() || !count || *count < 0)
-        throw geom::InputError(where, "PLY header line " + std::to_string(n) + ": an element needs a name and a count >= 0");
+        throw core::InputError(where, "PLY header line " + std::to_string(n) + ": an element needs a name and a count >= 0");
       e.count = std::uint64_t(*count);
       h.elements.push_back(std::move(e));
     } else if (keyword == "property") {
-      if (h.elements.empty()) throw geom::InputError(where, "PLY header line " + std::to_string(n) + ": a property before any element");
+      if (h.elements.empty()) throw core::InputError(where, "PLY header line " + std::to_string(n) + ": a property before any element");
       h.elements.back().properties.push_back(parse_property(line, h.elements.back().name, n, where));
     } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty())
-      throw geom::InputError(where, "PLY header line " + std::to_string(n) + ": unknown keyword '" + std::string(keyword.substr(0, 40)) + "'");
+      throw core::InputError(where, "PLY header line " + std::to_string(n) + ": unknown keyword '" + std::string(keyword.substr(0, 40)) + "'");
   }
-  throw geom::InputError(where, "PLY header without end_header");
+  throw core::InputError(where, "PLY header without end_header");
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

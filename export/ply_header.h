@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 enum class PlyFormat { ascii, binary_little_endian, binary_big_endian };
 enum class PlyType { i8, u8, i16, u16, i32, u32, f32, f64 };
@@ -38,9 +38,9 @@ struct PlyHeader {
   std::size_t body_offset = 0;  // the first byte after "end_header\n"
 };
 
-// The header at the start of bytes. Throws geom::InputError(where, why) without the "ply" magic,
+// The header at the start of bytes. Throws core::InputError(where, why) without the "ply" magic,
 // with an unknown format, type or line, a property outside an element, a list counted by a
 // non-integer type, or without end_header.
 PlyHeader read_ply_header(std::string_view bytes, const std::string& where);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -5,8 +5,10 @@
 #include "read_zip_entry.h"
 #include "threemf_model.h"
 #include "xml_tags.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 // 3MF core specification 3.2: the package relationship that names the 3D model part.
@@ -38,13 +40,13 @@ class Instancer {
 
   const ThreeMfObject& object(std::uint64_t id) const {
     const auto it = model_.objects.find(id);
-    if (it == model_.objects.end()) throw geom::InputError(where_, "3MF model: no object with id " + std::to_string(id));
+    if (it == model_.objects.end()) throw core::InputError(where_, "3MF model: no object with id " + std::to_string(id));
     return it->second;
   }
 
   // Triangles of object id with its components, capped at limit + 1; refuses loops and nesting.
   std::uint64_t triangles(std::uint64_t id, int depth = 0) {
-    if (depth > kMaxNesting) throw geom::InputError(where_, "3MF model: components nested deeper than " + std::to_string(kMaxNesting) + " (or a loop) at object " + std::to_string(id));
+    if (depth > kMaxNesting) throw core::InputError(where_, "3MF model: components nested deeper than " + std::to_string(kMaxNesting) + " (or a loop) at object " + std::to_string(id));
     if (const auto it = counted_.find(id); it != counted_.end()) return it->second;
     const ThreeMfObject& o = object(id);
     std::uint64_t n = o.mesh.triangles.size() + o.mesh.vertices.size();  // vertices too: both are copied
@@ -53,7 +55,7 @@ class Instancer {
   }
 
   // Appends object id's mesh and its components', carried by `to`, into part (model units → mm).
-  void append(std::uint64_t id, const geom::Mat4& to, geom::TriangleMesh& out, int depth = 0) const {
+  void append(std::uint64_t id, const geom::Mat4& to, core::TriangleMesh& out, int depth = 0) const {
     const ThreeMfObject& o = object(id);
     const auto base = std::uint32_t(out.vertices.size());
     for (const geom::Vec3& v : o.mesh.vertices) out.vertices.push_back((to * v.homogeneous()).head<3>() * model_.millimetres_per_unit);
@@ -73,18 +75,18 @@ class Instancer {
 geom::Vec3 colour_of(const ThreeMfModel& m, const ThreeMfObject& o) {
   const auto group = m.colours.find(std::uint64_t(o.pid));
   if (o.pid < 0 || group == m.colours.end() || o.pindex < 0 || std::size_t(o.pindex) >= group->second.size())
-    return geom::Part{}.color;
+    return core::Part{}.color;
   return group->second[std::size_t(o.pindex)];
 }
 
 }  // namespace
 
-std::vector<geom::Part> read_3mf(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
+std::vector<core::Part> read_3mf(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
   ZipInMemory zip(bytes, where);
   std::uint64_t budget = limits.inflated_bytes;
   const std::string part_name = model_part_name(zip, budget);
   const auto text = zip.read(part_name, budget);
-  if (!text) throw geom::InputError(where, "the 3MF package has no model part '" + part_name + "'");
+  if (!text) throw core::InputError(where, "the 3MF package has no model part '" + part_name + "'");
   const ThreeMfModel model = parse_3mf_model(*text, where, limits);
   Instancer instancer(model, where, limits);
   std::uint64_t total = 0;
@@ -92,10 +94,10 @@ std::vector<geom::Part> read_3mf(std::string_view bytes, const std::string& wher
     total = std::min(total + instancer.triangles(item.object), instancer.cap());
     check_budget(0, total, std::uint64_t(limits.triangles) + limits.vertices, "triangles and vertices in the build", where);
   }
-  std::vector<geom::Part> parts;
+  std::vector<core::Part> parts;
   for (const auto& item : model.build) {
     const ThreeMfObject& o = instancer.object(item.object);
-    geom::Part part;
+    core::Part part;
     part.name = o.name.empty() ? "object " + std::to_string(item.object) : o.name;
     part.color = colour_of(model, o);
     instancer.append(item.object, item.transform, part.mesh);
@@ -104,4 +106,4 @@ std::vector<geom::Part> read_3mf(std::string_view bytes, const std::string& wher
   return parts;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

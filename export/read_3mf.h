@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "read_limits.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // The parts of a 3MF package: one per build item, its object's mesh (and its components', nested
 // at most 32 deep) carried by the item's and components' transforms, named after the object
@@ -17,7 +17,7 @@ namespace screwmesh::io {
 // limits.inflated_bytes is refused before (or as soon as) it gets there. The model XML (3MF core:
 // resources, objects, vertices, triangles, components, build) is read tag by tag; every index is
 // checked against its object's vertices, component references against cycles, and the instanced
-// triangle count against the limit before any instance is made. Throws geom::InputError(where, why).
-std::vector<geom::Part> read_3mf(std::string_view bytes, const std::string& where, const ReadLimits& limits);
+// triangle count against the limit before any instance is made. Throws core::InputError(where, why).
+std::vector<core::Part> read_3mf(std::string_view bytes, const std::string& where, const ReadLimits& limits);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

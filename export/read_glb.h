@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "read_limits.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // The parts of a glb: one per node that holds a mesh, reached from the default scene's roots
 // (every parentless node when there is no scene), named after the node (else its mesh, else
@@ -17,7 +17,7 @@ namespace screwmesh::io {
 // skipped. The header and chunk lengths are checked against the file before any allocation, and
 // every accessor (count, byteOffset, stride, componentType) against its bufferView and the BIN
 // chunk before it is read; each node is visited once (a node with two parents or a loop is
-// refused). Only the BIN chunk is read (no URI). Throws geom::InputError(where, why).
-std::vector<geom::Part> read_glb(std::string_view bytes, const std::string& where, const ReadLimits& limits);
+// refused). Only the BIN chunk is read (no URI). Throws core::InputError(where, why).
+std::vector<core::Part> read_glb(std::string_view bytes, const std::string& where, const ReadLimits& limits);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

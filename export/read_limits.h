@@ -6,9 +6,9 @@
 #include <string>
 
 #include "screwmesh/export/import_mesh.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // What a reader accepts at most. The defaults are the documented limits (docs/file_formats.md,
 // "Reading"); the fuzz target passes smaller ones so that a 30 s run stays within its memory.
@@ -24,7 +24,7 @@ struct ReadLimits {
 inline void check_budget(std::size_t have, std::uint64_t more, std::uint64_t limit, const char* what,
                          const std::string& where) {
   if (more > limit || have > limit - more)
-    throw geom::InputError(where, "more than " + std::to_string(limit) + " " + what + " (the reading limit)");
+    throw core::InputError(where, "more than " + std::to_string(limit) + " " + what + " (the reading limit)");
 }
 
 // Throws InputError(where, what + ": needs N bytes, M left") unless count records of at least
@@ -32,8 +32,8 @@ inline void check_budget(std::size_t have, std::uint64_t more, std::uint64_t lim
 inline void check_fits(std::uint64_t count, std::uint64_t each, std::uint64_t left, const std::string& what,
                        const std::string& where) {
   if (each > 0 && count > left / each)
-    throw geom::InputError(where, what + ": " + std::to_string(count) + " records of " + std::to_string(each) +
+    throw core::InputError(where, what + ": " + std::to_string(count) + " records of " + std::to_string(each) +
                                       " bytes do not fit in the " + std::to_string(left) + " bytes left");
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

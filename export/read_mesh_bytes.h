@@ -7,9 +7,9 @@
 
 #include "read_limits.h"
 #include "read_obj.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // The extensions read_mesh_bytes reads, as it names them in its refusal.
 inline constexpr std::string_view kReadableExtensions = ".stl, .ply, .obj, .glb, .3mf";
@@ -18,9 +18,9 @@ inline constexpr std::string_view kReadableExtensions = ".stl, .ply, .obj, .glb,
 // (".stl", ".ply", ".obj", ".glb", ".3mf"), `stem` naming the part of a file that holds one
 // nameless mesh (STL, PLY) or unnamed faces (OBJ). Each part's exactly coincident vertices are
 // welded and its unused ones dropped (STL stores three per facet; a closed solid reads back
-// closed). Throws geom::InputError(where, why) for another extension, a file its reader refuses,
+// closed). Throws core::InputError(where, why) for another extension, a file its reader refuses,
 // or no triangle at all.
-std::vector<geom::Part> read_mesh_bytes(std::string_view bytes, std::string_view extension, const std::string& stem,
+std::vector<core::Part> read_mesh_bytes(std::string_view bytes, std::string_view extension, const std::string& stem,
                                         const std::string& where, const ReadLimits& limits, const ReadBeside& beside);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

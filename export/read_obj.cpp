@@ -4,8 +4,10 @@
 #include <unordered_map>
 
 #include "read_text.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 struct Group {
@@ -55,7 +57,7 @@ std::uint32_t corner_index(std::string_view corner, std::size_t n, std::size_t l
   const auto count = std::int64_t(n);
   const std::int64_t i = !v ? 0 : *v < 0 ? count + *v : *v - 1;
   if (!v || *v == 0 || i < 0 || i >= count)
-    throw geom::InputError(where, "OBJ line " + std::to_string(line) + ": vertex index '" +
+    throw core::InputError(where, "OBJ line " + std::to_string(line) + ": vertex index '" +
                                       std::string(corner.substr(0, 40)) + "' out of range (" + std::to_string(n) +
                                       " positions so far; 1 … n, or −1 … −n from the last)");
   return std::uint32_t(i);
@@ -87,7 +89,7 @@ void read_line(std::string_view line, std::size_t n, ObjReading& r, const std::s
     double c[3];
     for (double& x : c) {
       const auto v = parse_float_number(next_word(line, w, false));
-      if (!v) throw geom::InputError(where, "OBJ line " + std::to_string(n) + ": a coordinate is not a finite number");
+      if (!v) throw core::InputError(where, "OBJ line " + std::to_string(n) + ": a coordinate is not a finite number");
       x = *v;
     }
     check_budget(r.positions.size(), 1, limits.vertices, "vertices", where);
@@ -107,8 +109,8 @@ void read_line(std::string_view line, std::size_t n, ObjReading& r, const std::s
 }
 
 // The group as a part of its own: only the positions its triangles use, in first-use order.
-geom::Part part_of(const Group& g, const ObjReading& r) {
-  geom::Part part;
+core::Part part_of(const Group& g, const ObjReading& r) {
+  core::Part part;
   part.name = g.name;
   if (const auto c = r.colours.find(g.material); g.has_material && c != r.colours.end()) part.color = c->second;
   std::unordered_map<std::uint32_t, std::uint32_t> local;
@@ -126,14 +128,14 @@ geom::Part part_of(const Group& g, const ObjReading& r) {
 
 }  // namespace
 
-std::vector<geom::Part> read_obj(std::string_view text, const std::string& where, const ReadLimits& limits,
+std::vector<core::Part> read_obj(std::string_view text, const std::string& where, const ReadLimits& limits,
                                  const ReadBeside& beside) {
   ObjReading r;
   for (std::size_t at = 0, n = 1; at < text.size(); ++n) read_line(next_line(text, at), n, r, where, limits, beside);
-  std::vector<geom::Part> parts;
+  std::vector<core::Part> parts;
   for (const Group& g : r.groups)
     if (!g.triangles.empty()) parts.push_back(part_of(g, r));
   return parts;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -7,8 +7,10 @@
 
 #include "ply_header.h"
 #include "read_text.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 // The values of the body, one at a time, in the file's encoding; InputError when they run out.
@@ -54,7 +56,7 @@ class PlyValues {
     return 0;
   }
   [[noreturn]] void fail(std::string_view element, std::uint64_t record, const std::string& why) const {
-    throw geom::InputError(where_, "PLY " + std::string(element) + " " + std::to_string(record) + ": " + why);
+    throw core::InputError(where_, "PLY " + std::string(element) + " " + std::to_string(record) + ": " + why);
   }
   std::string_view body_;
   PlyFormat format_;
@@ -63,7 +65,7 @@ class PlyValues {
 };
 
 struct Reading {
-  geom::TriangleMesh mesh;
+  core::TriangleMesh mesh;
   geom::Vec3 colour_sum = geom::Vec3::Zero();
   std::uint64_t coloured = 0;
   std::uint64_t vertex_count = 0;  // as the header declares it: indices are checked against it
@@ -86,7 +88,7 @@ void read_vertex(const PlyElement& e, std::uint64_t record, PlyValues& values, R
     }
   }
   if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
-    throw geom::InputError(where, "PLY vertex " + std::to_string(record) + ": a coordinate is not finite");
+    throw core::InputError(where, "PLY vertex " + std::to_string(record) + ": a coordinate is not finite");
   r.mesh.vertices.emplace_back(xyz[0], xyz[1], xyz[2]);
   if (has_rgb) r.colour_sum += geom::Vec3(rgb[0], rgb[1], rgb[2]), ++r.coloured;
 }
@@ -102,7 +104,7 @@ std::string shown(double v) {
 std::uint32_t checked_index(double v, std::uint64_t face, const Reading& r, const std::string& where) {
   // Compared as doubles first: casting a value beyond the integers' range is undefined.
   if (!(v >= 0 && v < double(r.vertex_count) && std::floor(v) == v))
-    throw geom::InputError(where, "face " + std::to_string(face) + ": vertex index " + shown(v) + " out of range [0, " +
+    throw core::InputError(where, "face " + std::to_string(face) + ": vertex index " + shown(v) + " out of range [0, " +
                                       std::to_string(r.vertex_count) + ")");
   return std::uint32_t(v);
 }
@@ -116,7 +118,7 @@ void read_face(const PlyElement& e, std::uint64_t record, PlyValues& values, Rea
     }
     const double n = values.next(p.count_type, e.name, record);
     if (!(n >= 0 && n <= double(values.left())))  // every index takes a byte (ascii: a digit) at least
-      throw geom::InputError(where, "face " + std::to_string(record) + ": list of " + shown(n) +
+      throw core::InputError(where, "face " + std::to_string(record) + ": list of " + shown(n) +
                                         " indices longer than the data left");
     const auto count = std::uint64_t(n);
     const bool indices = p.role == PlyProperty::kIndices;
@@ -137,12 +139,12 @@ void require_xyz(const PlyElement& e, const std::string& where) {
   bool has[3] = {false, false, false};
   for (const PlyProperty& p : e.properties)
     if (p.role >= 0 && p.role < 3) has[p.role] = true;
-  if (!has[0] || !has[1] || !has[2]) throw geom::InputError(where, "PLY vertex element without x, y and z");
+  if (!has[0] || !has[1] || !has[2]) throw core::InputError(where, "PLY vertex element without x, y and z");
 }
 
 }  // namespace
 
-std::vector<geom::Part> read_ply(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
+std::vector<core::Part> read_ply(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
   const PlyHeader header = read_ply_header(bytes, where);
   PlyValues values(bytes.substr(header.body_offset), header.format, where);
   Reading r;
@@ -162,15 +164,15 @@ std::vector<geom::Part> read_ply(std::string_view bytes, const std::string& wher
       else
         for (const PlyProperty& p : e.properties) {
           const double n = p.is_list ? values.next(p.count_type, e.name, i) : 1;
-          if (!(n >= 0 && n <= double(values.left()))) throw geom::InputError(where, "PLY " + e.name + ": list longer than the data left");
+          if (!(n >= 0 && n <= double(values.left()))) throw core::InputError(where, "PLY " + e.name + ": list longer than the data left");
           for (double k = 0; k < n; ++k) values.next(p.type, e.name, i);
         }
     }
   }
-  geom::Part part;
+  core::Part part;
   part.mesh = std::move(r.mesh);
   if (r.coloured > 0) part.color = r.colour_sum / double(r.coloured);
   return {std::move(part)};
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

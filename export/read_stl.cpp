@@ -5,8 +5,9 @@
 #include <cstring>
 
 #include "read_text.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "binary STL is little-endian: add byte swapping");
@@ -17,13 +18,13 @@ float float_at(std::string_view bytes, std::size_t at) {
   return f;
 }
 
-geom::TriangleMesh read_binary(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
+core::TriangleMesh read_binary(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
   std::uint32_t count = 0;
   std::memcpy(&count, bytes.data() + 80, 4);
   check_fits(count, 50, bytes.size() - 84, "binary STL facets", where);
   check_budget(0, count, limits.triangles, "triangles", where);
   check_budget(0, std::uint64_t(count) * 3, limits.vertices, "vertices", where);
-  geom::TriangleMesh mesh;
+  core::TriangleMesh mesh;
   mesh.vertices.reserve(std::size_t(count) * 3);
   mesh.triangles.reserve(count);
   for (std::uint32_t f = 0; f < count; ++f) {
@@ -31,7 +32,7 @@ geom::TriangleMesh read_binary(std::string_view bytes, const std::string& where,
     for (int k = 0; k < 3; ++k) {
       const float x = float_at(bytes, at + 12 * k), y = float_at(bytes, at + 12 * k + 4), z = float_at(bytes, at + 12 * k + 8);
       if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-        throw geom::InputError(where, "facet " + std::to_string(f) + ": a coordinate is not finite");
+        throw core::InputError(where, "facet " + std::to_string(f) + ": a coordinate is not finite");
       mesh.vertices.emplace_back(x, y, z);
     }
     const auto v = std::uint32_t(3 * f);
@@ -45,12 +46,12 @@ void expect(std::string_view text, std::size_t& at, std::string_view keyword, st
             const std::string& where) {
   const std::string_view word = next_word(text, at);
   if (word != keyword)
-    throw geom::InputError(where, "ASCII STL facet " + std::to_string(facet) + ": expected '" + std::string(keyword) +
+    throw core::InputError(where, "ASCII STL facet " + std::to_string(facet) + ": expected '" + std::string(keyword) +
                                       "', found '" + std::string(word.substr(0, 40)) + "'");
 }
 
-geom::TriangleMesh read_ascii(std::string_view text, const std::string& where, const ReadLimits& limits) {
-  geom::TriangleMesh mesh;
+core::TriangleMesh read_ascii(std::string_view text, const std::string& where, const ReadLimits& limits) {
+  core::TriangleMesh mesh;
   std::size_t at = 0;
   next_word(text, at);   // "solid"
   next_line(text, at);   // its name
@@ -64,7 +65,7 @@ geom::TriangleMesh read_ascii(std::string_view text, const std::string& where, c
       continue;
     }
     const std::size_t f = mesh.triangles.size();
-    if (word != "facet") throw geom::InputError(where, "ASCII STL facet " + std::to_string(f) + ": expected 'facet'");
+    if (word != "facet") throw core::InputError(where, "ASCII STL facet " + std::to_string(f) + ": expected 'facet'");
     // "normal nx ny nz": ignored, the normal is the corners'.
     if (std::size_t after = at; next_word(text, after) == "normal") {
       at = after;
@@ -79,7 +80,7 @@ geom::TriangleMesh read_ascii(std::string_view text, const std::string& where, c
       double c[3];
       for (double& x : c) {
         const auto v = parse_float_number(next_word(text, at));
-        if (!v) throw geom::InputError(where, "ASCII STL facet " + std::to_string(f) + ": a coordinate is not a finite number");
+        if (!v) throw core::InputError(where, "ASCII STL facet " + std::to_string(f) + ": a coordinate is not a finite number");
         x = *v;
       }
       mesh.vertices.emplace_back(c[0], c[1], c[2]);
@@ -99,8 +100,8 @@ bool starts_with_solid(std::string_view bytes) {
 
 }  // namespace
 
-std::vector<geom::Part> read_stl(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
-  geom::Part part;
+std::vector<core::Part> read_stl(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
+  core::Part part;
   if (bytes.size() >= 84) {
     std::uint32_t count = 0;
     std::memcpy(&count, bytes.data() + 80, 4);
@@ -111,10 +112,10 @@ std::vector<geom::Part> read_stl(std::string_view bytes, const std::string& wher
     }
   }
   if (!starts_with_solid(bytes))
-    throw geom::InputError(where, "not an STL file: " + std::to_string(bytes.size()) +
+    throw core::InputError(where, "not an STL file: " + std::to_string(bytes.size()) +
                                       " bytes, shorter than a binary header (84) and not starting with 'solid'");
   part.mesh = read_ascii(bytes, where, limits);
   return {std::move(part)};
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -5,15 +5,15 @@
 #include <vector>
 
 #include "read_limits.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // The one part of an STL file (unnamed: the caller names it after the file), three vertices per
 // facet as STL stores them (the caller welds), lengths as stored (mm), normals ignored.
 // Binary when the size is 84 + 50·count bytes or more (bytes after the facets are ignored) and
-// the text does not start with "solid"; ASCII otherwise. Throws geom::InputError(where, why) on a
+// the text does not start with "solid"; ASCII otherwise. Throws core::InputError(where, why) on a
 // short binary file, a malformed ASCII facet, a non-finite coordinate or a limit reached.
-std::vector<geom::Part> read_stl(std::string_view bytes, const std::string& where, const ReadLimits& limits);
+std::vector<core::Part> read_stl(std::string_view bytes, const std::string& where, const ReadLimits& limits);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

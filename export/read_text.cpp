@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 bool is_blank(char c, bool cross_lines) { return c == ' ' || c == '\t' || c == '\r' || (cross_lines && c == '\n'); }
@@ -49,4 +49,4 @@ std::optional<std::int64_t> parse_integer(std::string_view word) {
   return v;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

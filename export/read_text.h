@@ -5,7 +5,7 @@
 #include <optional>
 #include <string_view>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // The next word of text at `at` (spaces, tabs, CR and, when `cross_lines`, LF skipped first),
 // `at` moved past it; empty at the end of the text (or of the line).
@@ -21,4 +21,4 @@ std::optional<double> parse_float_number(std::string_view word);
 // A decimal integer (optionally signed) in int64 range; nullopt otherwise.
 std::optional<std::int64_t> parse_integer(std::string_view word);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

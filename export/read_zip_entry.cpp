@@ -4,9 +4,9 @@
 
 #include <zip.h>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 std::string over_budget(const std::string& name, std::uint64_t budget) {
@@ -25,7 +25,7 @@ ZipInMemory::ZipInMemory(std::string_view bytes, const std::string& where) : whe
     if (source) zip_source_free(source);
     const std::string why = zip_error_strerror(&error);
     zip_error_fini(&error);
-    throw geom::InputError(where, "not a readable 3MF (zip) package: " + why);
+    throw core::InputError(where, "not a readable 3MF (zip) package: " + why);
   }
   zip_error_fini(&error);
 }
@@ -38,18 +38,18 @@ std::optional<std::string> ZipInMemory::read(const std::string& name, std::uint6
   zip_stat_t st;
   zip_stat_init(&st);
   if (zip_stat_index(archive_, zip_uint64_t(index), 0, &st) == 0 && (st.valid & ZIP_STAT_SIZE) && st.size > budget)
-    throw geom::InputError(where_, over_budget(name, budget) + " (it declares " + std::to_string(st.size) + ")");
+    throw core::InputError(where_, over_budget(name, budget) + " (it declares " + std::to_string(st.size) + ")");
   std::unique_ptr<zip_file_t, decltype(&zip_fclose)> file(zip_fopen_index(archive_, zip_uint64_t(index), 0), &zip_fclose);
-  if (!file) throw geom::InputError(where_, "3MF entry '" + name + "' cannot be read: " + zip_strerror(archive_));
+  if (!file) throw core::InputError(where_, "3MF entry '" + name + "' cannot be read: " + zip_strerror(archive_));
   std::string text;
   std::array<char, 1 << 16> buffer;
   for (zip_int64_t got; (got = zip_fread(file.get(), buffer.data(), buffer.size())) != 0;) {
-    if (got < 0) throw geom::InputError(where_, "3MF entry '" + name + "' is corrupt: " + zip_file_strerror(file.get()));
-    if (std::uint64_t(got) > budget - text.size()) throw geom::InputError(where_, over_budget(name, budget));
+    if (got < 0) throw core::InputError(where_, "3MF entry '" + name + "' is corrupt: " + zip_file_strerror(file.get()));
+    if (std::uint64_t(got) > budget - text.size()) throw core::InputError(where_, over_budget(name, budget));
     text.append(buffer.data(), std::size_t(got));
   }
   budget -= text.size();
   return text;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

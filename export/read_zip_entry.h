@@ -8,19 +8,19 @@
 
 struct zip;
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // A zip archive opened (read-only, by libzip) over bytes that outlive it.
 class ZipInMemory {
  public:
-  // Throws geom::InputError(where, why) when bytes are not a zip archive.
+  // Throws core::InputError(where, why) when bytes are not a zip archive.
   ZipInMemory(std::string_view bytes, const std::string& where);
   ~ZipInMemory();
   ZipInMemory(const ZipInMemory&) = delete;
   ZipInMemory& operator=(const ZipInMemory&) = delete;
 
   // The inflated bytes of entry `name` (case-insensitive), nullopt when there is none; budget (bytes
-  // still allowed) is decreased by them. Throws geom::InputError(where, why) when the entry's
+  // still allowed) is decreased by them. Throws core::InputError(where, why) when the entry's
   // declared size or its inflating bytes pass the budget (nothing beyond budget + 64 KiB is
   // held), or the entry cannot be read (encrypted, corrupt, CRC mismatch).
   std::optional<std::string> read(const std::string& name, std::uint64_t& budget);
@@ -30,4 +30,4 @@ class ZipInMemory {
   std::string where_;
 };
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -6,9 +6,9 @@
 
 #include "stored_mesh.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
-bool has_nothing_to_remove(const geom::TriangleMesh& mesh, std::string_view part_name) {
+bool has_nothing_to_remove(const core::TriangleMesh& mesh, std::string_view part_name) {
   // A bit per vertex, not a copy: copying a large mesh cost more than writing its STL (bench_export).
   std::vector<bool> used(mesh.vertices.size(), false);
   bool clean = true;
@@ -18,11 +18,11 @@ bool has_nothing_to_remove(const geom::TriangleMesh& mesh, std::string_view part
   return clean && std::find(used.begin(), used.end(), false) == used.end();
 }
 
-geom::TriangleMesh remove_degenerate_triangles(const geom::TriangleMesh& mesh,
+core::TriangleMesh remove_degenerate_triangles(const core::TriangleMesh& mesh,
                                                std::string_view part_name) {
   constexpr std::uint32_t unused = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> new_index(mesh.vertices.size(), unused);
-  geom::TriangleMesh out;
+  core::TriangleMesh out;
   out.triangles.reserve(mesh.triangles.size());
   out.vertices.reserve(mesh.vertices.size());
   for_each_stored_batch(StoredMesh(mesh, part_name), [&](const StoredBatch& b) {
@@ -43,4 +43,4 @@ geom::TriangleMesh remove_degenerate_triangles(const geom::TriangleMesh& mesh,
   return out;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

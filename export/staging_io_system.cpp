@@ -6,7 +6,7 @@
 
 #include <assimp/IOStream.hpp>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 namespace {
 
@@ -63,4 +63,4 @@ Assimp::IOStream* StagingIOSystem::Open(const char* file, const char* mode) {
   return new CheckedStream(f, file, failure_);
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -9,7 +9,7 @@
 
 #include "screwmesh/export/atomic_output.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 class StagingIOSystem : public Assimp::DefaultIOSystem {
  public:
@@ -24,4 +24,4 @@ class StagingIOSystem : public Assimp::DefaultIOSystem {
   std::string& failure_;
 };
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -4,15 +4,16 @@
 
 #include "float_precision.h"
 #include "screwmesh/export/export_error.h"
+#include "screwmesh/geom/vec.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 bool finite(const StoredPoint& p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); }
 
 }  // namespace
 
-StoredMesh::StoredMesh(const geom::TriangleMesh& mesh, std::string_view part_name)
+StoredMesh::StoredMesh(const core::TriangleMesh& mesh, std::string_view part_name)
     : mesh_(mesh), part_name_(part_name) {
   stored_.reserve(mesh.vertices.size());  // not resize: zeroing first cost as much as the rounding
   for (const geom::Vec3& p : mesh.vertices) {
@@ -73,4 +74,4 @@ void StoredMesh::refuse(std::size_t t, const std::string& why) const {
   throw ExportError("part '" + std::string(part_name_) + "': triangle " + std::to_string(t) + " " + why);
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 using StoredPoint = std::array<float, 3>;  // mm, as the file holds it
 
@@ -32,7 +32,7 @@ struct StoredBatch {
 class StoredMesh {
  public:
   // Keeps a reference to mesh and part_name: both must outlive this object.
-  StoredMesh(const geom::TriangleMesh& mesh, std::string_view part_name);
+  StoredMesh(const core::TriangleMesh& mesh, std::string_view part_name);
 
   // Triangles [begin, end) as stored, at most StoredBatch::kCapacity of them, into `batch`. A
   // triangle that repeats an index is dropped (no surface). Throws ExportError naming the part
@@ -48,7 +48,7 @@ class StoredMesh {
   [[noreturn]] void refuse_index(std::size_t t) const;
   [[noreturn]] void refuse(std::size_t t, const std::string& why) const;
 
-  const geom::TriangleMesh& mesh_;
+  const core::TriangleMesh& mesh_;
   std::string_view part_name_;
   std::vector<StoredPoint> stored_;
   bool all_finite_ = true;
@@ -64,4 +64,4 @@ void for_each_stored_batch(const StoredMesh& mesh, Visit&& visit) {
   }
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

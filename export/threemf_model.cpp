@@ -5,8 +5,9 @@
 #include "millimetres_per_3mf_unit.h"
 #include "read_text.h"
 #include "xml_tags.h"
+#include "screwmesh/geom/vec.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 struct Parser {
@@ -17,7 +18,7 @@ struct Parser {
   std::vector<geom::Vec3>* group = nullptr;  // the <basematerials> or <colorgroup> open
   std::size_t vertices = 0, triangles = 0;
 
-  [[noreturn]] void fail(const std::string& why) const { throw geom::InputError(where, "3MF model: " + why); }
+  [[noreturn]] void fail(const std::string& why) const { throw core::InputError(where, "3MF model: " + why); }
 
   std::string_view required(const XmlTag& t, std::string_view name) const {
     const auto v = xml_attribute(t.text, name);
@@ -152,4 +153,4 @@ ThreeMfModel parse_3mf_model(std::string_view text, const std::string& where, co
   return std::move(p.model);
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

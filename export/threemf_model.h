@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "read_limits.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 #include "screwmesh/geom/vec.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 struct ThreeMfComponent {
   std::uint64_t object = 0;
@@ -21,7 +21,7 @@ struct ThreeMfComponent {
 
 struct ThreeMfObject {
   std::string name;                      // decoded; empty when absent
-  geom::TriangleMesh mesh;               // in model units
+  core::TriangleMesh mesh;               // in model units
   std::vector<ThreeMfComponent> components;
   std::int64_t pid = -1, pindex = 0;     // property group and entry; pid −1 when absent
 };
@@ -33,9 +33,9 @@ struct ThreeMfModel {
   std::vector<ThreeMfComponent> build;                         // the build items
 };
 
-// The model in text. Throws geom::InputError(where, why): no <model> root, an unknown unit, a
+// The model in text. Throws core::InputError(where, why): no <model> root, an unknown unit, a
 // malformed number or transform, a triangle index out of its object's vertices, a duplicate
 // object id, a limit reached (vertices, triangles).
 ThreeMfModel parse_3mf_model(std::string_view text, const std::string& where, const ReadLimits& limits);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -2,8 +2,9 @@
 
 #include <bit>
 #include <unordered_map>
+#include "screwmesh/geom/vec.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 struct Key {
@@ -23,8 +24,8 @@ struct KeyHash {
 
 }  // namespace
 
-geom::TriangleMesh weld_vertices(const geom::TriangleMesh& mesh) {
-  geom::TriangleMesh out;
+core::TriangleMesh weld_vertices(const core::TriangleMesh& mesh) {
+  core::TriangleMesh out;
   out.triangles.reserve(mesh.triangles.size());
   std::unordered_map<Key, std::uint32_t, KeyHash> index;
   std::vector<std::uint32_t> mapped(mesh.vertices.size(), ~std::uint32_t(0));
@@ -45,4 +46,4 @@ geom::TriangleMesh weld_vertices(const geom::TriangleMesh& mesh) {
   return out;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -1,11 +1,11 @@
 #pragma once
 // Private to screwmesh_export: a mesh read from a file, its exactly coincident vertices made one.
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // mesh with vertices at exactly the same position merged (−0 and +0 alike) and the vertices no
 // triangle uses dropped, in first-use order; triangles keep their order. Indices must be in range.
-geom::TriangleMesh weld_vertices(const geom::TriangleMesh& mesh);
+core::TriangleMesh weld_vertices(const core::TriangleMesh& mesh);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -11,8 +11,9 @@
 #include "colour_channel.h"
 #include "content_uuid.h"
 #include "screwmesh/export/export_error.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 using namespace NMR;
@@ -38,7 +39,7 @@ void check(LIB3MFRESULT r, PLib3MFBase* owner, const char* what) {
 }
 
 // The bytes a part's object is made of (name, colour, float positions, indices): its UUID's content.
-std::string object_content(const geom::Part& part, const std::vector<MODELMESHVERTEX>& vertices,
+std::string object_content(const core::Part& part, const std::vector<MODELMESHVERTEX>& vertices,
                            const std::vector<MODELMESHTRIANGLE>& triangles) {
   std::string bytes = part.name;
   bytes += '\0';
@@ -109,7 +110,7 @@ void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path, c
 
 }  // namespace
 
-void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& path,
+void write_3mf(std::span<const core::Part> parts, const std::filesystem::path& path,
                const std::filesystem::path& shown) {
   Handle model;
   check(lib3mf_createmodel(&model.p), nullptr, "creating the model");
@@ -121,7 +122,7 @@ void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& p
   check(lib3mf_basematerial_getresourceid(materials.p, &group_id), materials.p, "reading the material id");
 
   std::string build_content;  // the objects' UUIDs, in order
-  for (const geom::Part& part : parts) {
+  for (const core::Part& part : parts) {
     DWORD material = 0;
     const auto [r, g, b] = colour_channels(part.color);
     check(lib3mf_basematerial_addmaterialutf8(materials.p, part.name.c_str(), r, g, b, &material), materials.p,
@@ -167,4 +168,4 @@ void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& p
   rezip(zipped, path, shown);
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -5,14 +5,14 @@
 #include <filesystem>
 #include <span>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // Writes parts (already through remove_degenerate_triangles) to path: unit millimetre, one named
 // mesh object per part with a base material of the part's colour, one build item per object.
 // Throws ExportError naming `shown` (the final path; path may be its temporary).
-void write_3mf(std::span<const geom::Part> parts, const std::filesystem::path& path,
+void write_3mf(std::span<const core::Part> parts, const std::filesystem::path& path,
                const std::filesystem::path& shown);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

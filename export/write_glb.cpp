@@ -15,8 +15,10 @@
 
 #include "float_precision.h"
 #include "screwmesh/export/export_error.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "glb is little-endian: add byte swapping");
@@ -103,7 +105,7 @@ class Buffers {
 // implementations MUST calculate flat normals"), the facets' own; a NORMAL attribute would need a
 // vertex split at every crease, which opens the solid as readers see it (Blender: one piece per
 // smooth patch).
-std::string primitive(const geom::TriangleMesh& mesh, int material, Buffers& b) {
+std::string primitive(const core::TriangleMesh& mesh, int material, Buffers& b) {
   std::vector<std::array<float, 3>> positions;
   positions.reserve(mesh.vertices.size());
   for (const geom::Vec3& v : mesh.vertices) {
@@ -131,13 +133,13 @@ std::string primitive(const geom::TriangleMesh& mesh, int material, Buffers& b) 
 }
 
 // A printed part is a dielectric (glTF's default metallic factor is 1).
-std::string material(const geom::Part& part) {
+std::string material(const core::Part& part) {
   return "{\"name\":" + quoted(part.name) + ",\"pbrMetallicRoughness\":{\"baseColorFactor\":[" +
          number(part.color.x()) + "," + number(part.color.y()) + "," + number(part.color.z()) +
          ",1],\"metallicFactor\":0,\"roughnessFactor\":0.5}}";
 }
 
-std::string gltf_json(std::span<const geom::Part> parts, const std::string& root_name, Buffers& b) {
+std::string gltf_json(std::span<const core::Part> parts, const std::string& root_name, Buffers& b) {
   std::vector<std::string> nodes, meshes, materials;
   std::string children;
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -162,7 +164,7 @@ void put_u32(std::string& out, std::uint32_t x) { out.append(reinterpret_cast<co
 
 }  // namespace
 
-void write_glb(std::span<const geom::Part> parts, const std::string& root_name, const std::filesystem::path& file,
+void write_glb(std::span<const core::Part> parts, const std::string& root_name, const std::filesystem::path& file,
                const std::filesystem::path& shown) {
   Buffers b;
   std::string json = gltf_json(parts, root_name, b);
@@ -187,4 +189,4 @@ void write_glb(std::span<const geom::Part> parts, const std::string& root_name, 
   if (std::fclose(out.release()) != 0) throw ExportError(shown.string() + ": " + std::strerror(errno));
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <span>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // Writes parts (through remove_degenerate_triangles, names checked) to `file`: a root node named
 // root_name that turns the model's +Z up to glTF's +Y up (a rotation of −90° about +X: (x, y, z)
@@ -17,7 +17,7 @@ namespace screwmesh::io {
 // stored once and indexed (no normals: readers compute the facets' own, so that a solid stays
 // closed as stored), the part's colour as a dielectric base colour. Bytes depend on the parts alone. Throws ExportError
 // on an I/O failure (messages name `shown`).
-void write_glb(std::span<const geom::Part> parts, const std::string& root_name, const std::filesystem::path& file,
+void write_glb(std::span<const core::Part> parts, const std::string& root_name, const std::filesystem::path& file,
                const std::filesystem::path& shown);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -17,16 +17,17 @@
 #include "write_ply.h"
 #include "write_stl_ascii.h"
 #include "write_stl_binary.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 // Refuses a scene no file can name: no parts, a part without a name, two of one name, a
 // colour that is not finite.
-void check_names(std::span<const geom::Part> parts, const std::filesystem::path& path) {
+void check_names(std::span<const core::Part> parts, const std::filesystem::path& path) {
   if (parts.empty()) throw ExportError(path.string() + ": no parts to write");
   std::set<std::string> names;
-  for (const geom::Part& part : parts) {
+  for (const core::Part& part : parts) {
     if (part.name.empty()) throw ExportError(path.string() + ": a part has no name");
     if (!names.insert(part.name).second)
       throw ExportError(path.string() + ": two parts are named '" + part.name + "'");
@@ -37,30 +38,30 @@ void check_names(std::span<const geom::Part> parts, const std::filesystem::path&
 // The parts as a file may hold them (remove_degenerate_triangles): `parts` itself when nothing is
 // to be removed (the common case: a copy of a large mesh costs more than writing its STL),
 // else cleaned copies kept in `copies`. Throws ExportError for refused geometry.
-std::span<const geom::Part> prepared(std::span<const geom::Part> parts, std::vector<geom::Part>& copies) {
+std::span<const core::Part> prepared(std::span<const core::Part> parts, std::vector<core::Part>& copies) {
   bool clean = true;
-  for (const geom::Part& part : parts) clean = has_nothing_to_remove(part.mesh, part.name) && clean;
+  for (const core::Part& part : parts) clean = has_nothing_to_remove(part.mesh, part.name) && clean;
   if (!clean) {
     copies.reserve(parts.size());
-    for (const geom::Part& part : parts)
+    for (const core::Part& part : parts)
       copies.push_back({part.name, remove_degenerate_triangles(part.mesh, part.name), part.color});
   }
-  const std::span<const geom::Part> ready = clean ? parts : std::span<const geom::Part>(copies);
-  for (const geom::Part& part : ready)
+  const std::span<const core::Part> ready = clean ? parts : std::span<const core::Part>(copies);
+  for (const core::Part& part : ready)
     if (part.mesh.empty()) throw ExportError("part '" + part.name + "': no triangle to write");
   return ready;
 }
 
 // The root node's name: the file's stem, unless a part has it (glTF readers rename one of two
 // equal node names).
-std::string root_name(std::span<const geom::Part> parts, const std::filesystem::path& path) {
+std::string root_name(std::span<const core::Part> parts, const std::filesystem::path& path) {
   std::string root = path.stem().string();
-  if (std::ranges::any_of(parts, [&](const geom::Part& p) { return p.name == root; })) root += "-scene";
+  if (std::ranges::any_of(parts, [&](const core::Part& p) { return p.name == root; })) root += "-scene";
   return root;
 }
 
 // OBJ + MTL through assimp (the only format still written by it).
-void write_obj(std::span<const geom::Part> parts, const std::filesystem::path& path, AtomicOutput& out) {
+void write_obj(std::span<const core::Part> parts, const std::filesystem::path& path, AtomicOutput& out) {
   const auto scene = make_assimp_scene(parts, root_name(parts, path), file_units_per_millimetre(MeshFormat::obj));
   std::string failure;  // declared before the exporter: its streams report here as they close
   Assimp::Exporter exporter;
@@ -74,7 +75,7 @@ void write_obj(std::span<const geom::Part> parts, const std::filesystem::path& p
 
 }  // namespace
 
-std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
+std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f,
                        AtomicOutput& out) {
   check_names(parts, path);
   // Binary STL judges each triangle as it writes it: one pass over the mesh, not two.
@@ -83,8 +84,8 @@ std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem:
   if (f == MeshFormat::stl_ascii)
     return write_stl_ascii(parts, parts.size() == 1 ? parts[0].name : path.stem().string(), out.temporary_for(path),
                            path);
-  std::vector<geom::Part> copies;
-  const std::span<const geom::Part> ready = prepared(parts, copies);
+  std::vector<core::Part> copies;
+  const std::span<const core::Part> ready = prepared(parts, copies);
   switch (f) {
     case MeshFormat::threemf: write_3mf(ready, out.temporary_for(path), path); break;
     case MeshFormat::ply: write_ply(ready, out.temporary_for(path), path); break;
@@ -92,15 +93,15 @@ std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem:
     default: write_obj(ready, path, out); break;
   }
   std::size_t triangles = 0;
-  for (const geom::Part& p : ready) triangles += p.mesh.triangle_count();
+  for (const core::Part& p : ready) triangles += p.mesh.triangle_count();
   return triangles;
 }
 
-std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f) {
+std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f) {
   AtomicOutput out;
   const std::size_t triangles = write_mesh(parts, path, f, out);
   out.commit();
   return triangles;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

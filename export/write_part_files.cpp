@@ -7,8 +7,9 @@
 
 #include "screwmesh/export/export_error.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 std::string file_name(const std::string& stem, MeshFormat f) {
   std::string name = stem;
@@ -20,22 +21,22 @@ std::string file_name(const std::string& stem, MeshFormat f) {
   return name + std::string(extension(f));
 }
 
-std::vector<WrittenFile> write_part_files(std::span<const geom::Part> parts, const std::filesystem::path& dir,
+std::vector<WrittenFile> write_part_files(std::span<const core::Part> parts, const std::filesystem::path& dir,
                                           std::span<const MeshFormat> formats, const std::string& assembly_name,
                                           AtomicOutput& out) {
   struct Job {
-    std::span<const geom::Part> scene;
+    std::span<const core::Part> scene;
     WrittenFile file;
   };
   std::vector<Job> jobs;
   std::set<std::string> names;
   for (const MeshFormat f : formats) {
-    const auto add = [&](std::span<const geom::Part> scene, const std::string& name) {
+    const auto add = [&](std::span<const core::Part> scene, const std::string& name) {
       const std::string file = file_name(name, f);
       if (!names.insert(file).second) throw ExportError((dir / file).string() + ": two outputs share this name");
       jobs.push_back({scene, {dir / file, name, f, 0}});
     };
-    for (const geom::Part& part : parts) add(std::span(&part, 1), part.name);
+    for (const core::Part& part : parts) add(std::span(&part, 1), part.name);
     if (!assembly_name.empty()) add(parts, assembly_name);
   }
   // Every file on its own: in parallel, each to its own temporary; the list keeps its order.
@@ -48,4 +49,4 @@ std::vector<WrittenFile> write_part_files(std::span<const geom::Part> parts, con
   return written;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

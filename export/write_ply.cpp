@@ -12,8 +12,10 @@
 #include "colour_channel.h"
 #include "float_precision.h"
 #include "screwmesh/export/export_error.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "the PLY written is little-endian: add byte swapping");
@@ -33,13 +35,13 @@ std::string header(std::size_t vertices, std::size_t faces) {
 
 }  // namespace
 
-void write_ply(std::span<const geom::Part> parts, const std::filesystem::path& file, const std::filesystem::path& shown) {
+void write_ply(std::span<const core::Part> parts, const std::filesystem::path& file, const std::filesystem::path& shown) {
   std::size_t nv = 0, nt = 0;
-  for (const geom::Part& p : parts) nv += p.mesh.vertices.size(), nt += p.mesh.triangles.size();
+  for (const core::Part& p : parts) nv += p.mesh.vertices.size(), nt += p.mesh.triangles.size();
   if (nv > 0xFFFFFFFFu) throw ExportError(shown.string() + ": too many vertices for 32-bit indices");
   std::string bytes = header(nv, nt);
   bytes.reserve(bytes.size() + 15 * nv + 13 * nt);
-  for (const geom::Part& p : parts) {
+  for (const core::Part& p : parts) {
     const std::array<std::uint8_t, 3> rgb = colour_channels(p.color);
     for (const geom::Vec3& v : p.mesh.vertices) {
       for (int k = 0; k < 3; ++k) put(bytes, stored_float(v[k]));
@@ -47,7 +49,7 @@ void write_ply(std::span<const geom::Part> parts, const std::filesystem::path& f
     }
   }
   std::uint32_t base = 0;
-  for (const geom::Part& p : parts) {
+  for (const core::Part& p : parts) {
     for (const auto& t : p.mesh.triangles) {
       put(bytes, std::uint8_t(3));
       for (std::uint32_t i : t) put(bytes, base + i);
@@ -60,4 +62,4 @@ void write_ply(std::span<const geom::Part> parts, const std::filesystem::path& f
   if (std::fclose(out.release()) != 0) throw ExportError(shown.string() + ": " + std::strerror(errno));
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -11,8 +11,9 @@
 
 #include "screwmesh/export/export_error.h"
 #include "stored_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 void put_float(std::string& out, float x) {
@@ -47,7 +48,7 @@ void put_facets(const StoredBatch& b, std::string& out) {
 
 }  // namespace
 
-std::size_t write_stl_ascii(std::span<const geom::Part> parts, const std::string& name,
+std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::string& name,
                             const std::filesystem::path& file, const std::filesystem::path& shown) {
   std::unique_ptr<std::FILE, decltype(&std::fclose)> out(std::fopen(file.c_str(), "wb"), &std::fclose);
   if (!out) throw ExportError(shown.string() + ": " + std::strerror(errno));
@@ -59,7 +60,7 @@ std::size_t write_stl_ascii(std::span<const geom::Part> parts, const std::string
     text.clear();
   };
   std::size_t facets = 0;
-  for (const geom::Part& part : parts) {
+  for (const core::Part& part : parts) {
     const std::size_t before = facets;
     for_each_stored_batch(StoredMesh(part.mesh, part.name), [&](const StoredBatch& batch) {
       put_facets(batch, text);
@@ -74,4 +75,4 @@ std::size_t write_stl_ascii(std::span<const geom::Part> parts, const std::string
   return facets;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -6,16 +6,16 @@
 #include <span>
 #include <string>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // Writes the union of parts (names checked) to `file` as one ASCII STL solid named `name`
 // (whitespace replaced by '_', so that a reader takes it whole), lengths in millimetres, every
 // number in the shortest form that reads back to the stored float. Triangles are judged as for
 // binary STL (StoredMesh): one repeating an index is dropped, one no file can hold throws
 // ExportError, as does an I/O failure (messages name `shown`). Returns the facets written.
-std::size_t write_stl_ascii(std::span<const geom::Part> parts, const std::string& name,
+std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::string& name,
                             const std::filesystem::path& file, const std::filesystem::path& shown);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

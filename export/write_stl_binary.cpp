@@ -15,8 +15,9 @@
 
 #include "screwmesh/export/export_error.h"
 #include "stored_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 static_assert(std::endian::native == std::endian::little, "binary STL is little-endian: add byte swapping");
@@ -68,10 +69,10 @@ std::vector<char>& chunk_buffer() {
 
 }  // namespace
 
-std::size_t write_stl_binary(std::span<const geom::Part> parts, const std::filesystem::path& file,
+std::size_t write_stl_binary(std::span<const core::Part> parts, const std::filesystem::path& file,
                              const std::filesystem::path& shown) {
   std::size_t triangles = 0;
-  for (const geom::Part& p : parts) triangles += p.mesh.triangle_count();
+  for (const core::Part& p : parts) triangles += p.mesh.triangle_count();
   if (triangles > std::numeric_limits<std::uint32_t>::max())
     throw ExportError(shown.string() + ": " + std::to_string(triangles) + " facets do not fit a binary STL");
 
@@ -88,7 +89,7 @@ std::size_t write_stl_binary(std::span<const geom::Part> parts, const std::files
     if (std::fwrite(chunk.data(), kRecord, in_chunk, out.get()) != in_chunk) fail(shown, errno);
     in_chunk = 0;
   };
-  for (const geom::Part& part : parts) {
+  for (const core::Part& part : parts) {
     const std::size_t before = facets;
     for_each_stored_batch(StoredMesh(part.mesh, part.name), [&](const StoredBatch& batch) {
       if (in_chunk + batch.size > kChunkFacets) flush();
@@ -107,4 +108,4 @@ std::size_t write_stl_binary(std::span<const geom::Part> parts, const std::files
   return facets;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

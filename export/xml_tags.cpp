@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -104,4 +104,4 @@ std::string xml_decoded(std::string_view value) {
   return out;
 }
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

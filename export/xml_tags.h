@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // One markup item: a start, end or empty-element tag; comments, processing instructions,
 // declarations and CDATA are skipped by next_tag.
@@ -27,4 +27,4 @@ std::optional<std::string_view> xml_attribute(std::string_view tag, std::string_
 // (&#N; &#xN;) replaced; others left as written.
 std::string xml_decoded(std::string_view value);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -5,7 +5,7 @@
 
 #include "screwmesh/geom/bennett_tetrahedron.h"
 #include "screwmesh/geom/common_normal.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::geom {
 
@@ -34,9 +34,9 @@ struct Link {
 
 Link link_between(const Line& zi, const Line& zj, double scale, double tol, const std::string& field) {
   const CommonNormal n = common_normal(zi, zj);
-  if (n.parallel) throw InputError(field, "consecutive joint axes are parallel: not a Bennett linkage");
+  if (n.parallel) throw core::InputError(field, "consecutive joint axes are parallel: not a Bennett linkage");
   const double d = n.angle.du;
-  if (std::abs(d) <= tol * scale) throw InputError(field, "consecutive joint axes meet: not a Bennett linkage");
+  if (std::abs(d) <= tol * scale) throw core::InputError(field, "consecutive joint axes meet: not a Bennett linkage");
   const double sign = d > 0 ? 1.0 : -1.0;
   return {n.foot_a, n.foot_b, sign * n.normal.direction, std::abs(d), sign * n.angle.re};
 }
@@ -49,17 +49,17 @@ double angle_about(const Vec3& u, const Vec3& v, const Vec3& z) { return std::at
 BennettLinkage BennettLinkage::from_parameters(double a, double alpha, double b, double beta,
                                                const RigidTransform& base, double tol, const std::string& field) {
   for (double x : {a, alpha, b, beta})
-    if (!std::isfinite(x)) throw InputError(field, "non-finite link length or twist");
-  if (a <= 0.0 || b <= 0.0) throw InputError(field, "link lengths must be positive");
+    if (!std::isfinite(x)) throw core::InputError(field, "non-finite link length or twist");
+  if (a <= 0.0 || b <= 0.0) throw core::InputError(field, "link lengths must be positive");
   const double sa = std::sin(alpha), sb = std::sin(beta);
   if (std::abs(sa) <= tol || std::abs(sb) <= tol)
-    throw InputError(field, "a twist is 0 or 180°: a planar or spherical 4R, not a Bennett linkage");
+    throw core::InputError(field, "a twist is 0 or 180°: a planar or spherical 4R, not a Bennett linkage");
   const double violation = std::abs(b * sa - a * sb) / std::max(a, b);
   if (violation > tol)  // eq. (2.2): sin α / a = sin β / b
-    throw InputError(field, "Bennett's condition sin α / a = sin β / b fails (sin α / a = " + number(sa / a) +
+    throw core::InputError(field, "Bennett's condition sin α / a = sin β / b fails (sin α / a = " + number(sa / a) +
                                 ", sin β / b = " + number(sb / b) + ")");
   if (std::abs(std::sin(0.5 * (beta - alpha))) <= tol)
-    throw InputError(field, "α = β (so a = b): the loop is folded, V lies on G");
+    throw core::InputError(field, "α = β (so a = b): the loop is folded, V lies on G");
   return {a, alpha, b, beta, base, 0.0};
 }
 
@@ -87,11 +87,11 @@ BennettLinkage BennettLinkage::from_dyads(const Line& g, const Line& w, const Li
   const double len = std::max(l[0].length, l[1].length);
   for (int i = 0; i < 4; ++i)  // zero offsets: the two links at a joint meet it at one foot
     if ((l[i].from - l[(i + 3) % 4].to).norm() > tol * std::max(len, scale))
-      throw InputError(field, "joint " + std::to_string(i + 1) + " has a non-zero offset (" +
+      throw core::InputError(field, "joint " + std::to_string(i + 1) + " has a non-zero offset (" +
                                   number((l[i].from - l[(i + 3) % 4].to).norm()) + "): not a Bennett linkage");
   if (std::abs(l[0].length - l[2].length) > tol * len || std::abs(l[1].length - l[3].length) > tol * len ||
       std::abs(wrap(l[0].twist - l[2].twist)) > tol || std::abs(wrap(l[1].twist - l[3].twist)) > tol)
-    throw InputError(field, "opposite links differ: not a Bennett linkage");
+    throw core::InputError(field, "opposite links differ: not a Bennett linkage");
   RigidTransform base;
   const Vec3 z = g.direction, x = l[3].x;  // x along the ground link H → G
   base.rotation.col(0) = x;

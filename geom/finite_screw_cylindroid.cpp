@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::geom {
 
@@ -15,14 +15,14 @@ std::string field_of(const std::string& prefix, const char* name) {
 }
 
 Vec3 checked_direction(const Vec3& g, const std::string& field) {
-  if (!g.allFinite()) throw InputError(field, "not a finite vector");
+  if (!g.allFinite()) throw core::InputError(field, "not a finite vector");
   const double n = g.norm();
-  if (!(n > 0.0)) throw InputError(field, "zero vector where a unit direction is needed");
+  if (!(n > 0.0)) throw core::InputError(field, "zero vector where a unit direction is needed");
   return g / n;
 }
 
 Vec3 checked_point(const Vec3& v, const std::string& field) {
-  if (!v.allFinite()) throw InputError(field, "not a finite vector");
+  if (!v.allFinite()) throw core::InputError(field, "not a finite vector");
   return v;
 }
 
@@ -52,10 +52,10 @@ FiniteScrewCylindroid::FiniteScrewCylindroid(const Vec3& g1, const Vec3& v1, con
   if (sb_ <= kParallelTolerance) {
     const double scale = std::max({1.0, v1_.norm(), v2_.norm()});
     if (w.norm() <= 1e-12 * scale)
-      throw InputError(field_of(prefix, "v2"),
+      throw core::InputError(field_of(prefix, "v2"),
                        "v2 = v1 and g2 = g1: the identity displacement, which every screw of "
                        "zero slide performs (no cylindroid)");
-    throw InputError(field_of(prefix, "g2"),
+    throw core::InputError(field_of(prefix, "g2"),
                      "g2 is parallel to g1 (angle " + sci(2.0 * beta_) +
                          " rad): the screw axes are parallel lines (a pure translation or a "
                          "rotation about an axis parallel to g1) and the cylindroid has no nodal line");
@@ -251,10 +251,10 @@ double FiniteScrewCylindroid::alpha_y2() const { return alpha_of_direction_angle
 std::array<double, 2> FiniteScrewCylindroid::alphas_at(double y) const {
   const double w = half_length();
   if (!(w > 0.0))
-    throw InputError("Y", "every generator meets the nodal line at Ymid (a flat pencil)");
+    throw core::InputError("Y", "every generator meets the nodal line at Ymid (a flat pencil)");
   const double k = (y_mid() - y) / w;
   if (!(std::abs(k) <= 1.0 + 1e-12))
-    throw InputError("Y", "outside the ends [Y1, Y2] of the cylindroid");
+    throw core::InputError("Y", "outside the ends [Y1, Y2] of the cylindroid");
   const double a = 0.5 * std::acos(std::clamp(k, -1.0, 1.0));
   return {alpha_of_direction_angle(phi0() + a), alpha_of_direction_angle(phi0() - a)};
 }

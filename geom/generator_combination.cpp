@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::geom {
 
@@ -15,7 +15,7 @@ GeneratorCombination combine_generators(const FiniteScrewCylindroid& fsc, double
   double x = out.screw.re.dot(axes.col(0)), z = out.screw.re.dot(axes.col(2));
   const double k = std::hypot(x, z);
   if (!(k > 1e-14 * (std::abs(mu1) + std::abs(mu2))))
-    throw InputError("mu", "the combination has no direction (μ = 0 or opposite equal generators)");
+    throw core::InputError("mu", "the combination has no direction (μ = 0 or opposite equal generators)");
   // Orient like the generators themselves (n·x̂ ≥ 0), as the paper writes n13 = f (1, 0, e3).
   const double sign = (x > 0.0 || (x == 0.0 && z > 0.0)) ? 1.0 : -1.0;
   x *= sign;

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/quaternion.h"
 
 namespace screwmesh::geom {
@@ -23,15 +23,15 @@ std::string sci(double x) {
 
 RigidTransform RigidTransform::from_matrix_checked(const Mat4& m, const std::string& field,
                                                    double tol) {
-  if (!m.allFinite()) throw InputError(field, "matrix has a non-finite entry (NaN or Inf)");
+  if (!m.allFinite()) throw core::InputError(field, "matrix has a non-finite entry (NaN or Inf)");
   const double row = (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff();
-  if (row > 1e-12) throw InputError(field, "last row is not [0, 0, 0, 1]");
+  if (row > 1e-12) throw core::InputError(field, "last row is not [0, 0, 0, 1]");
   const Mat3 r = m.topLeftCorner<3, 3>();
   const double off = (r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff();
   if (!(off <= tol))
-    throw InputError(field, "rotation part is not orthonormal (|RᵀR−I| = " + sci(off) + ")");
+    throw core::InputError(field, "rotation part is not orthonormal (|RᵀR−I| = " + sci(off) + ")");
   if (r.determinant() < 0.0)
-    throw InputError(field, "rotation part has determinant −1 (a reflection, not a rotation)");
+    throw core::InputError(field, "rotation part has determinant −1 (a reflection, not a rotation)");
   const Mat3 proper = Quaternion::from_rotation_matrix(r).rotation_matrix();
   return {proper, m.topRightCorner<3, 1>()};
 }

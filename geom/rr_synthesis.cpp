@@ -6,7 +6,7 @@
 
 #include "screwmesh/geom/common_normal.h"
 #include "screwmesh/geom/dyad_polish.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/three_pose_motion.h"
 
 namespace screwmesh::geom {
@@ -33,9 +33,9 @@ struct Task {
 void refuse_pairs(const Task& task, const std::array<FiniteScrew, 3>& s, double length) {
   for (int k = 0; k < 3; ++k) {
     if (s[k].kind == ScrewKind::identity || (s[k].angle <= kMinAngle && s[k].translation <= kMinSlide * length))
-      throw InputError(task.field[k], task.pair[k] + " are the same position: three distinct positions are needed");
+      throw core::InputError(task.field[k], task.pair[k] + " are the same position: three distinct positions are needed");
     if (s[k].kind == ScrewKind::translation || s[k].angle <= kMinAngle)
-      throw InputError(task.field[k], task.pair[k] + " differ by a pure translation (rotation " +
+      throw core::InputError(task.field[k], task.pair[k] + " differ by a pure translation (rotation " +
                                           sci(s[k].angle) + " rad): " +
                                           (k < 2 ? "the relative screw has no axis"
                                                  : "S12 and S13 rotate about parallel axes"));
@@ -91,11 +91,11 @@ RRSynthesis solve(const Task& task) {
 
   const Vec3 n = s[0].axis.cross(s[1].axis);
   if (n.norm() < TwoScrewCylindroid::kMinSinDelta)
-    throw InputError(task.field[1], "S12 and S13 are parallel (sin δ = " + sci(n.norm()) +
+    throw core::InputError(task.field[1], "S12 and S13 are parallel (sin δ = " + sci(n.norm()) +
                                         "): their 2-system holds a pure translation and no Bennett linkage reaches the task");
   for (int k = 0; k < 3; ++k)
     if (std::abs(s[k].translation) <= kMinSlide * length)
-      throw InputError(task.field[k], "zero slide between " + task.pair[k] + " (t = " +
+      throw core::InputError(task.field[k], "zero slide between " + task.pair[k] + " (t = " +
                                           sci(s[k].translation) +
                                           ", a pure rotation): the dyads collapse onto its axis");
 
@@ -118,12 +118,12 @@ RRSynthesis solve(const Task& task) {
   switch (motion.degeneracy) {
     case Degeneracy::none: break;
     case Degeneracy::parallel:
-      throw InputError(task.field[1], "S12 and S13 are parallel to rounding (" + sci(motion.degeneracy_measure) + ")");
+      throw core::InputError(task.field[1], "S12 and S13 are parallel to rounding (" + sci(motion.degeneracy_measure) + ")");
     case Degeneracy::split_conic:
-      throw InputError(task.field[0], "a relative displacement has zero slide to rounding (" +
+      throw core::InputError(task.field[0], "a relative displacement has zero slide to rounding (" +
                                           sci(motion.degeneracy_measure) + "): the motion conic splits");
     case Degeneracy::double_chord:
-      throw InputError(task.field[0], "no isolated real solution: the two dyads coincide (eigenvalue gap " +
+      throw core::InputError(task.field[0], "no isolated real solution: the two dyads coincide (eigenvalue gap " +
                                           sci(motion.degeneracy_measure) + ", a nearly planar task)");
   }
 

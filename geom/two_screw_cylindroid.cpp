@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::geom {
 
@@ -13,9 +13,9 @@ namespace {
 Vec3 checked_direction(const Screw& s, const std::string& field) {
   const Vec3& v = s.axis.direction;
   if (!v.allFinite() || !s.axis.moment.allFinite() || !std::isfinite(s.pitch))
-    throw InputError(field, "screw has a non-finite entry");
+    throw core::InputError(field, "screw has a non-finite entry");
   const double n = v.norm();
-  if (n == 0.0) throw InputError(field, "screw has a zero direction");
+  if (n == 0.0) throw core::InputError(field, "screw has a zero direction");
   return v / n;
 }
 
@@ -35,9 +35,9 @@ std::string number(double x) {
   const bool coaxial = la.distance_to(q) <= 1e-12 * scale;
   const std::string second = field + "[1]", first = field + "[0]";
   if (coaxial && std::abs(pb - pa) <= 1e-12 * scale)
-    throw InputError(second, "the same screw as " + first +
+    throw core::InputError(second, "the same screw as " + first +
                                  " (up to sign): two multiples of one screw span a 1-system, not a cylindroid");
-  throw InputError(second, std::string(coaxial ? "coaxial with " : "axis parallel to ") + first +
+  throw core::InputError(second, std::string(coaxial ? "coaxial with " : "axis parallel to ") + first +
                                " (sin δ = " + number(sin_delta) +
                                "): the 2-system holds a pure translation and has no cylindroid");
 }

@@ -5,7 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
 
@@ -14,7 +15,7 @@ View View::named(const std::string& name, const std::string& field) {
   if (name == "front") return front();
   if (name == "side") return side();
   if (name == "top") return top();
-  throw geom::InputError(field, "unknown view '" + name + "' (isometric, front, side, top)");
+  throw core::InputError(field, "unknown view '" + name + "' (isometric, front, side, top)");
 }
 
 View View::from(const Vec3& toward_eye, const Vec3& up) {

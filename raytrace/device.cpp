@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "scene_data.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::raytrace {
 
@@ -48,9 +48,9 @@ void check_isa(const std::string& config, const std::string& source) {
     if (eq == std::string_view::npos || trimmed(item.substr(0, eq)) != "isa") continue;
     const std::string isa(trimmed(item.substr(eq + 1)));
     if (!known_isa(isa))
-      throw geom::InputError(source, "isa \"" + isa + "\" is not one of sse2, sse4.2, avx, avx2, avx512");
+      throw core::InputError(source, "isa \"" + isa + "\" is not one of sse2, sse4.2, avx, avx2, avx512");
     if (!cpu_executes(isa))
-      throw geom::InputError(source, "isa " + isa + ": this CPU does not execute it");
+      throw core::InputError(source, "isa " + isa + ": this CPU does not execute it");
   }
 }
 
@@ -72,7 +72,7 @@ Device::Device(const std::string& config, const std::string& source) {
   impl->config = config.empty() ? "verbose=0" : "verbose=0," + config;
   impl->handle = rtcNewDevice(impl->config.c_str());
   if (!impl->handle)
-    throw geom::InputError(source, "Embree refused the configuration \"" + config + "\" (error " +
+    throw core::InputError(source, "Embree refused the configuration \"" + config + "\" (error " +
                                        std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   impl->packet_width = native_packet_width(impl->handle);
   impl_ = std::move(impl);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
 

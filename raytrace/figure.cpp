@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "screwmesh/raytrace/png.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
 

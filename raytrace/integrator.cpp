@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
 

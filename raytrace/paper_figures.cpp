@@ -1,5 +1,6 @@
 // The papers' figures as presets.
 #include "screwmesh/raytrace/paper_figures.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
 
@@ -16,7 +17,7 @@ geom::FiniteScrewCylindroid ramahi_tokad_example1() {
                                      Vec3(0, -0.86602, 0.5), Vec3(-8, -3.4641, 2));
 }
 
-Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, geom::TriangleMesh surface,
+Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, core::TriangleMesh surface,
                             const FscRanges& ranges, int generators,
                             const FigurePalette& palette) {
   Figure f;

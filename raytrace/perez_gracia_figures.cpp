@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "screwmesh/geom/finite_screw.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::raytrace {
 
@@ -58,7 +59,7 @@ void add_principal_axes(Figure& f, const geom::TwoScrewCylindroid& c, double hal
   f.lines.push_back(through(c.centre(), c.min_axis_direction(), half, palette.axis_min, radius));
 }
 
-void add_surface(Figure& f, geom::TriangleMesh surface, const FigurePalette& palette) {
+void add_surface(Figure& f, core::TriangleMesh surface, const FigurePalette& palette) {
   if (!surface.empty()) f.parts.push_back({"cylindroid", std::move(surface), palette.surface});
 }
 
@@ -91,7 +92,7 @@ std::vector<Polyline> coupler_screw_axes(const geom::BennettLinkage& linkage,
 }
 
 Figure constraint_manifold_figure(const geom::BennettLinkage& linkage,
-                                  const geom::TwoScrewCylindroid& c, geom::TriangleMesh surface,
+                                  const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
                                   double reach, int generators, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig2.6", c);
   add_surface(f, std::move(surface), palette);
@@ -100,7 +101,7 @@ Figure constraint_manifold_figure(const geom::BennettLinkage& linkage,
   return f;
 }
 
-Figure two_screw_cylindroid_figure(const geom::TwoScrewCylindroid& c, geom::TriangleMesh surface,
+Figure two_screw_cylindroid_figure(const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
                                    double reach, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig3.1", c);
   add_surface(f, std::move(surface), palette);
@@ -109,7 +110,7 @@ Figure two_screw_cylindroid_figure(const geom::TwoScrewCylindroid& c, geom::Tria
   return f;
 }
 
-Figure principal_axes_figure(const geom::TwoScrewCylindroid& c, geom::TriangleMesh surface,
+Figure principal_axes_figure(const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
                              double reach, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig3.2", c);
   f.view = principal_view(c, 30.0);  // a little higher: the right angle between the axes reads
@@ -120,7 +121,7 @@ Figure principal_axes_figure(const geom::TwoScrewCylindroid& c, geom::TriangleMe
 }
 
 Figure tetrahedron_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
-                          geom::TriangleMesh tetrahedron, double reach, const FigurePalette& palette) {
+                          core::TriangleMesh tetrahedron, double reach, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig4.5", c);
   if (!tetrahedron.empty()) f.parts.push_back({"tetrahedron", std::move(tetrahedron), palette.tetrahedron});
   add_joint_axes(f, pose, reach, palette);
@@ -141,7 +142,7 @@ Figure joint_axes_and_screws_figure(const geom::BennettPose& pose,
   return f;
 }
 
-Figure bennett_linkage_figure(const geom::BennettPose& pose, std::vector<geom::Part> links,
+Figure bennett_linkage_figure(const geom::BennettPose& pose, std::vector<core::Part> links,
                               const geom::TwoScrewCylindroid& c, double reach,
                               const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig6.2", c);
@@ -152,7 +153,7 @@ Figure bennett_linkage_figure(const geom::BennettPose& pose, std::vector<geom::P
 }
 
 Figure linkage_cylindroid_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
-                                 geom::TriangleMesh surface, std::vector<geom::Part> links,
+                                 core::TriangleMesh surface, std::vector<core::Part> links,
                                  double reach, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame(links.empty() ? "perez-gracia-fig6.3" : "perez-gracia-fig6.5", c);
   f.parts = std::move(links);

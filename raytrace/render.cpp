@@ -16,7 +16,7 @@
 #include "film.h"
 #include "integrator.h"
 #include "ray_log.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/raytrace/progress_bar.h"
 
 namespace screwmesh::raytrace {
@@ -25,7 +25,7 @@ namespace {
 
 void validate(const RenderOptions& o) {
   const auto need = [](bool ok, const char* field, const std::string& what) {
-    if (!ok) throw geom::InputError(field, what);
+    if (!ok) throw core::InputError(field, what);
   };
   need(o.width >= 1 && o.width <= 32768, "width", "must be in [1, 32768] pixels");
   need(o.height >= 1 && o.height <= 32768, "height", "must be in [1, 32768] pixels");

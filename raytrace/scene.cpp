@@ -8,7 +8,9 @@
 
 #include "scene_data.h"
 #include "tube_mesh.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::raytrace {
 
@@ -25,12 +27,12 @@ bool finite(const Vec3& v) { return v.allFinite(); }
 
 void check_color(const Vec3& c, const std::string& field) {
   if (!finite(c) || (c.array() < 0).any() || (c.array() > 1).any())
-    throw geom::InputError(field, "colour components must be in [0, 1]");
+    throw core::InputError(field, "colour components must be in [0, 1]");
 }
 
 // Per-corner normals: at each corner, the angle-weighted mean of the normals of the faces
 // around the vertex that meet this corner's face at less than the smoothing angle.
-std::vector<float> corner_normals(const geom::TriangleMesh& m, double smooth_angle_deg) {
+std::vector<float> corner_normals(const core::TriangleMesh& m, double smooth_angle_deg) {
   const std::size_t nt = m.triangles.size(), nv = m.vertices.size();
   std::vector<Vec3> face(nt);
   std::vector<std::array<double, 3>> angle(nt);
@@ -69,29 +71,29 @@ std::vector<float> corner_normals(const geom::TriangleMesh& m, double smooth_ang
   return out;
 }
 
-void validate_part(const geom::Part& part, std::size_t i) {
+void validate_part(const core::Part& part, std::size_t i) {
   const std::string field = "parts[" + std::to_string(i) + "]";
   check_color(part.color, field + ".color");
   for (std::size_t v = 0; v < part.mesh.vertices.size(); ++v)
     if (!finite(part.mesh.vertices[v]))
-      throw geom::InputError(field + ".mesh.vertices[" + std::to_string(v) + "]",
+      throw core::InputError(field + ".mesh.vertices[" + std::to_string(v) + "]",
                              "coordinates must be finite");
   for (std::size_t t = 0; t < part.mesh.triangles.size(); ++t)
     for (std::uint32_t idx : part.mesh.triangles[t])
       if (idx >= part.mesh.vertices.size())
-        throw geom::InputError(field + ".mesh.triangles[" + std::to_string(t) + "]",
+        throw core::InputError(field + ".mesh.triangles[" + std::to_string(t) + "]",
                                "vertex index " + std::to_string(idx) + " out of range");
 }
 
 void validate_line(const Polyline& line, std::size_t i) {
   const std::string field = "lines[" + std::to_string(i) + "]";
-  if (line.points.size() < 2) throw geom::InputError(field + ".points", "needs at least 2 points");
+  if (line.points.size() < 2) throw core::InputError(field + ".points", "needs at least 2 points");
   for (std::size_t p = 0; p < line.points.size(); ++p)
     if (!finite(line.points[p]))
-      throw geom::InputError(field + ".points[" + std::to_string(p) + "]",
+      throw core::InputError(field + ".points[" + std::to_string(p) + "]",
                              "coordinates must be finite");
   if (!std::isfinite(line.radius) || line.radius < 0)
-    throw geom::InputError(field + ".radius", "must be finite and >= 0");
+    throw core::InputError(field + ".radius", "must be finite and >= 0");
   check_color(line.color, field + ".color");
 }
 
@@ -131,7 +133,7 @@ void attach(Scene::Impl& s, SceneObject o) {
   s.objects.push_back(std::move(o));
 }
 
-void add_part(Scene::Impl& s, const geom::Part& part, double smooth_angle_deg) {
+void add_part(Scene::Impl& s, const core::Part& part, double smooth_angle_deg) {
   const auto& m = part.mesh;
   SceneObject o;
   for (const Vec3& p : m.vertices)
@@ -173,7 +175,7 @@ void add_tubes(Scene::Impl& s, const std::vector<Polyline>& lines, double auto_r
 
 }  // namespace
 
-Scene::Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines, double smooth_angle_deg,
+Scene::Scene(std::vector<core::Part> parts, std::vector<Polyline> lines, double smooth_angle_deg,
              const Device& device)
     : impl_(std::make_unique<Impl>(device)) {
   for (std::size_t i = 0; i < parts.size(); ++i) validate_part(parts[i], i);

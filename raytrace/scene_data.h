@@ -8,6 +8,7 @@
 
 #include "screwmesh/raytrace/device.h"
 #include "screwmesh/raytrace/scene.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
 

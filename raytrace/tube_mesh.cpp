@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
 

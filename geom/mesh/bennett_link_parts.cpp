@@ -6,7 +6,7 @@
 #include <string>
 
 #include "screwmesh/geom/common_normal.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/screw_frame.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/lathe_mesh.h"
@@ -32,7 +32,7 @@ void check_axes(const std::array<geom::Line, 4>& axes, std::array<geom::CommonNo
   for (int i = 0; i < 4; ++i) {
     const auto& l = axes[i];
     if (!l.direction.allFinite() || !l.moment.allFinite() || std::abs(l.direction.norm() - 1) > 1e-9)
-      throw geom::InputError(axis_field(i), "not a line (finite unit direction and moment)");
+      throw core::InputError(axis_field(i), "not a line (finite unit direction and moment)");
   }
   double longest = 0;
   for (int i = 0; i < 4; ++i) {
@@ -41,10 +41,10 @@ void check_axes(const std::array<geom::Line, 4>& axes, std::array<geom::CommonNo
   }
   for (int i = 0; i < 4; ++i) {
     if (normals[i].parallel)
-      throw geom::InputError(axis_field(i), "parallel to joint axis " + std::to_string((i + 1) % 4) +
+      throw core::InputError(axis_field(i), "parallel to joint axis " + std::to_string((i + 1) % 4) +
                                                 ": a Bennett link needs skew axes");
     if (!(std::abs(normals[i].angle.du) > 1e-3 * longest))
-      throw geom::InputError(axis_field(i), "meets joint axis " + std::to_string((i + 1) % 4) +
+      throw core::InputError(axis_field(i), "meets joint axis " + std::to_string((i + 1) % 4) +
                                                 ": no room for the link's bar");
   }
 }
@@ -57,7 +57,7 @@ LinkPartDimensions size_parts(const std::array<geom::CommonNormal, 4>& normals, 
   for (int i = 0; i < 4; ++i) d.link_lengths[i] = d.scale * std::abs(normals[i].angle.du);
   const double lmax = *std::max_element(d.link_lengths.begin(), d.link_lengths.end());
   const double lmin = *std::min_element(d.link_lengths.begin(), d.link_lengths.end());
-  if (!(o.clearance >= 0)) throw geom::InputError("link_parts.clearance", "must be >= 0");
+  if (!(o.clearance >= 0)) throw core::InputError("link_parts.clearance", "must be >= 0");
   d.clearance = o.clearance;
   d.chordal_error = o.chordal_error > 0 ? o.chordal_error : 0.05;
   d.boss_radius = o.boss_radius > 0 ? o.boss_radius : std::min(0.1 * lmax, 0.22 * lmin);
@@ -67,11 +67,11 @@ LinkPartDimensions size_parts(const std::array<geom::CommonNormal, 4>& normals, 
   d.axial_gap = o.axial_gap > 0 ? o.axial_gap : std::max(2 * d.clearance, 0.4);
   d.hole_radius = d.pin_radius + d.clearance;
   if (!(d.hole_radius < 0.85 * d.boss_radius))
-    throw geom::InputError("link_parts", "pin radius + clearance leaves less than 15% of the boss as wall");
+    throw core::InputError("link_parts", "pin radius + clearance leaves less than 15% of the boss as wall");
   if (!(d.bar_radius < 0.45 * d.boss_width))
-    throw geom::InputError("link_parts", "bar radius must be below 0.45 x boss width");
+    throw core::InputError("link_parts", "bar radius must be below 0.45 x boss width");
   if (!(2 * d.boss_radius < lmin))
-    throw geom::InputError("link_parts", "bosses of radius " + std::to_string(d.boss_radius) +
+    throw core::InputError("link_parts", "bosses of radius " + std::to_string(d.boss_radius) +
                                              " mm overlap on the shortest link (" + std::to_string(lmin) + " mm)");
   return d;
 }
@@ -95,7 +95,7 @@ void choose_sides(const std::array<geom::Line, 4>& axes, std::array<int, 4>& s, 
 // circle of radius pin + clearance, so the inscribed pin polygon keeps the full clearance at every
 // angle); and the bar, from the pin boss's centre to inside the ring's wall, so that no boolean
 // difference is needed and the hole stays clear.
-geom::TriangleMesh build_link(int i, const std::array<geom::Line, 4>& axes_mm, const std::array<Vec3, 4>& joint_point,
+core::TriangleMesh build_link(int i, const std::array<geom::Line, 4>& axes_mm, const std::array<Vec3, 4>& joint_point,
                               const std::array<int, 4>& s, const std::array<int, 4>& e, const LinkPartDimensions& d) {
   const int j = (i + 1) % 4;
   const double w = d.boss_width, h = 0.5 * (d.axial_gap + w);
@@ -108,11 +108,11 @@ geom::TriangleMesh build_link(int i, const std::array<geom::Line, 4>& axes_mm, c
   const int n_bar = circle_segments(d.bar_radius, d.chordal_error, 8);
   // The pin leaves the boss face towards the mate and ends 0.3 w beyond the mate's far face.
   const double tip = 2 * h + 0.8 * w;
-  const geom::TriangleMesh pin_boss = lathe_mesh(
+  const core::TriangleMesh pin_boss = lathe_mesh(
       p, t, {{0, -0.5 * w}, {d.boss_radius, -0.5 * w}, {d.boss_radius, 0.5 * w}, {d.pin_radius, 0.5 * w},
              {d.pin_radius, tip}, {0, tip}}, n_boss);
   const double hole_vertex = d.hole_radius / std::cos(M_PI / n_hole);
-  const geom::TriangleMesh ring = lathe_mesh(
+  const core::TriangleMesh ring = lathe_mesh(
       q, uj, {{hole_vertex, -0.5 * w}, {d.boss_radius, -0.5 * w}, {d.boss_radius, 0.5 * w}, {hole_vertex, 0.5 * w}},
       n_hole);
   // The bar ends where its axis is at radius m from joint axis j, inside the ring's wall; its end
@@ -122,7 +122,7 @@ geom::TriangleMesh build_link(int i, const std::array<geom::Line, 4>& axes_mm, c
   const double m = d.hole_radius + 0.35 * (d.boss_radius - d.hole_radius);
   if (!(cos_tau > 0.5) || !(std::hypot(m, d.bar_radius) < d.boss_radius * std::cos(M_PI / n_hole)) ||
       !(m * std::abs(dir.dot(uj)) / cos_tau + d.bar_radius < 0.5 * w))
-    throw geom::InputError(axis_field(j), "link " + std::to_string(i) + "'s bar meets its boss too steeply");
+    throw core::InputError(axis_field(j), "link " + std::to_string(i) + "'s bar meets its boss too steeply");
   const Vec3 bar_end = q + (m / cos_tau) * dir;
   return mesh_union({pin_boss, ring, rod_mesh(p, bar_end, d.bar_radius, n_bar, kBarPhase)});
 }
@@ -158,8 +158,8 @@ geom::RigidTransform link_motion(const BennettLinkParts& parts, int link, const 
   return m;
 }
 
-std::array<geom::TriangleMesh, 4> posed_links(const BennettLinkParts& parts, const std::array<geom::Line, 4>& axes) {
-  std::array<geom::TriangleMesh, 4> out;
+std::array<core::TriangleMesh, 4> posed_links(const BennettLinkParts& parts, const std::array<geom::Line, 4>& axes) {
+  std::array<core::TriangleMesh, 4> out;
   for (int i = 0; i < 4; ++i) out[i] = transform_mesh(parts.links[i], link_motion(parts, i, axes));
   return out;
 }

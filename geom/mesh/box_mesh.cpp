@@ -1,13 +1,14 @@
 #include "screwmesh/mesh/box_mesh.h"
 
 #include <stdexcept>
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
-geom::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
+core::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
   if (!((hi - lo).array() > 0.0).all())
     throw std::invalid_argument("box_mesh: needs lo < hi in every coordinate");
-  geom::TriangleMesh m;
+  core::TriangleMesh m;
   // Vertex i has x = hi.x if bit 0 is set, y if bit 1, z if bit 2.
   for (int i = 0; i < 8; ++i)
     m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
@@ -16,8 +17,8 @@ geom::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
   return m;
 }
 
-geom::TriangleMesh box_mesh(const geom::RigidTransform& frame, const geom::Vec3& half_extents) {
-  geom::TriangleMesh m = box_mesh(-half_extents, half_extents);
+core::TriangleMesh box_mesh(const geom::RigidTransform& frame, const geom::Vec3& half_extents) {
+  core::TriangleMesh m = box_mesh(-half_extents, half_extents);
   for (auto& v : m.vertices) v = frame.apply_point(v);
   return m;
 }

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <numeric>
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
-geom::TriangleMesh canonical_order(const geom::TriangleMesh& mesh) {
+core::TriangleMesh canonical_order(const core::TriangleMesh& mesh) {
   const std::size_t nv = mesh.vertices.size();
   std::vector<std::uint32_t> order(nv);
   std::iota(order.begin(), order.end(), 0u);
@@ -13,7 +14,7 @@ geom::TriangleMesh canonical_order(const geom::TriangleMesh& mesh) {
     const geom::Vec3 &p = mesh.vertices[a], &q = mesh.vertices[b];
     return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3);
   });
-  geom::TriangleMesh out;
+  core::TriangleMesh out;
   out.vertices.reserve(nv);
   std::vector<std::uint32_t> new_index(nv);
   for (std::uint32_t i = 0; i < nv; ++i) {

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <vector>
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh::detail {
 namespace {
@@ -30,7 +31,7 @@ bool repeats_index(const std::array<std::uint32_t, 3>& t) {
 }
 
 // Direct construction; false when Surface_mesh refuses a face (non-manifold input).
-bool build_direct(const geom::TriangleMesh& mesh, SurfaceMesh& out) {
+bool build_direct(const core::TriangleMesh& mesh, SurfaceMesh& out) {
   out.reserve(mesh.vertices.size(), 3 * mesh.triangles.size() / 2, mesh.triangles.size());
   for (const auto& v : mesh.vertices) out.add_vertex(to_point(v));
   for (const auto& t : mesh.triangles) {
@@ -43,7 +44,7 @@ bool build_direct(const geom::TriangleMesh& mesh, SurfaceMesh& out) {
 
 // Soup construction: orient_polygon_soup splits non-manifold vertices, so any triangle soup
 // becomes a (possibly multi-component) manifold mesh with the same geometry.
-SurfaceMesh build_from_soup(const geom::TriangleMesh& mesh) {
+SurfaceMesh build_from_soup(const core::TriangleMesh& mesh) {
   std::vector<Point> points;
   points.reserve(mesh.vertices.size());
   for (const auto& v : mesh.vertices) points.push_back(to_point(v));
@@ -57,7 +58,7 @@ SurfaceMesh build_from_soup(const geom::TriangleMesh& mesh) {
   return out;
 }
 
-SurfaceMesh build(const geom::TriangleMesh& mesh, bool combinatorial_manifold) {
+SurfaceMesh build(const core::TriangleMesh& mesh, bool combinatorial_manifold) {
   SurfaceMesh sm;
   if (combinatorial_manifold && build_direct(mesh, sm)) return sm;
   return build_from_soup(mesh);
@@ -93,7 +94,7 @@ bool has_collinear_face(const SurfaceMesh& sm) {
 
 }  // namespace
 
-std::size_t count_collinear_faces(const geom::TriangleMesh& mesh) {
+std::size_t count_collinear_faces(const core::TriangleMesh& mesh) {
   std::size_t n = 0;
   for (const auto& t : mesh.triangles)
     if (CGAL::collinear(to_point(mesh.vertices[t[0]]), to_point(mesh.vertices[t[1]]),
@@ -102,7 +103,7 @@ std::size_t count_collinear_faces(const geom::TriangleMesh& mesh) {
   return n;
 }
 
-bool self_intersects(const geom::TriangleMesh& mesh, bool combinatorial_manifold) {
+bool self_intersects(const core::TriangleMesh& mesh, bool combinatorial_manifold) {
   const SurfaceMesh sm = build(mesh, combinatorial_manifold);
   if (!has_collinear_face(sm)) return PMP::does_self_intersect(sm);
   try {
@@ -113,7 +114,7 @@ bool self_intersects(const geom::TriangleMesh& mesh, bool combinatorial_manifold
   return false;
 }
 
-bool bounds_a_volume(const geom::TriangleMesh& mesh) {
+bool bounds_a_volume(const core::TriangleMesh& mesh) {
   SurfaceMesh sm;
   if (!build_direct(mesh, sm) || !CGAL::is_closed(sm) || !PMP::does_bound_a_volume(sm)) return false;
   // does_bound_a_volume accepts a lone shell of either orientation; orient_to_bound_a_volume
@@ -130,11 +131,11 @@ bool bounds_a_volume(const geom::TriangleMesh& mesh) {
   return true;
 }
 
-bool solids_intersect(const geom::TriangleMesh& a, const geom::TriangleMesh& b) {
+bool solids_intersect(const core::TriangleMesh& a, const core::TriangleMesh& b) {
   return !intersecting_pairs({a, b}).empty();
 }
 
-std::vector<std::array<int, 2>> intersecting_pairs(const std::vector<geom::TriangleMesh>& solids) {
+std::vector<std::array<int, 2>> intersecting_pairs(const std::vector<core::TriangleMesh>& solids) {
   const int n = static_cast<int>(solids.size());
   std::vector<SurfaceMesh> meshes(n);
   std::vector<char> ok(n);

@@ -6,8 +6,9 @@
 #include <numbers>
 #include <unordered_set>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/ruled_surface_sampling.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -41,10 +42,10 @@ std::vector<Generator> generators_about(const RuledSurface& s, const std::vector
   const double scale = std::max({1.0, std::abs(s.t0), std::abs(s.t1)});
   for (const double u : us) {
     const Vec3 f = frame.local(s.foot(u)), d = frame.r * s.direction(u);
-    if (std::abs(d.z()) > 1e-9) throw geom::InputError("nodal_line", "a generator is not perpendicular to it");
+    if (std::abs(d.z()) > 1e-9) throw core::InputError("nodal_line", "a generator is not perpendicular to it");
     const double t_axis = -(f.x() * d.x() + f.y() * d.y()) / (d.x() * d.x() + d.y() * d.y());
     if (std::hypot(f.x() + t_axis * d.x(), f.y() + t_axis * d.y()) > 1e-7 * (scale + f.norm()))
-      throw geom::InputError("nodal_line", "a generator does not meet it");
+      throw core::InputError("nodal_line", "a generator does not meet it");
     double phi = std::atan2(d.y(), d.x());
     if (!g.empty()) phi = g.back().phi + std::remainder(phi - g.back().phi, 2.0 * pi);
     g.push_back({phi, f.z(), t_axis});
@@ -53,9 +54,9 @@ std::vector<Generator> generators_about(const RuledSurface& s, const std::vector
   const double sense = g.back().phi > g.front().phi ? 1.0 : -1.0;
   for (std::size_t i = 1; i < n; ++i)
     if (!(sense * (g[i].phi - g[i - 1].phi) > 0.0))
-      throw geom::InputError("u", "the generators must turn monotonically about the nodal line");
+      throw core::InputError("u", "the generators must turn monotonically about the nodal line");
   if (std::abs(g.back().phi - g.front().phi) > pi + 1e-9)
-    throw geom::InputError("u", "the generators turn through more than a half turn: the surface covers itself");
+    throw core::InputError("u", "the generators turn through more than a half turn: the surface covers itself");
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? n - 1 : i + 1;
     g[i].slope = (g[b].z - g[a].z) / (g[b].phi - g[a].phi);
@@ -150,7 +151,7 @@ ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, doub
   }
   for (int k = 0; k < 2; ++k)
     if (absent[k] != 0 && absent[k] != gens.size())
-      throw geom::InputError("t", "the range must reach beyond the hub on every generator or on none");
+      throw core::InputError("t", "the range must reach beyond the hub on every generator or on none");
   if (out.needs_hub) {
     out.hub_z_min = std::numeric_limits<double>::infinity();
     out.hub_z_max = -out.hub_z_min;
@@ -190,7 +191,7 @@ ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, doub
   if (dom.triangles.empty()) return out;
 
   // Top (2i) and bottom (2i + 1) copies of every domain point.
-  geom::TriangleMesh& m = out.mesh;
+  core::TriangleMesh& m = out.mesh;
   m.vertices.reserve(2 * dom.points.size());
   for (const auto& [c, k] : dom.points) {
     const Column& col = cols[c];

@@ -7,10 +7,11 @@
 #include "screwmesh/mesh/conoid_slab.h"
 #include "screwmesh/mesh/mesh_union.h"
 #include "screwmesh/mesh/rod_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
-geom::TriangleMesh conoid_solid(const RuledSurface& s, const geom::Line& nodal_line,
+core::TriangleMesh conoid_solid(const RuledSurface& s, const geom::Line& nodal_line,
                                 const SolidOptions& o) {
   detail::require_positive_length(o.thickness, "thickness");
   detail::require_positive_length(o.chordal_error, "chordal_error");
@@ -30,7 +31,7 @@ geom::TriangleMesh conoid_solid(const RuledSurface& s, const geom::Line& nodal_l
   const geom::Vec3 a = axis.point_at(slab.hub_z_min - margin), b = axis.point_at(slab.hub_z_max + margin);
   const int sides = circle_segments(hub_radius, std::min(o.chordal_error, 0.05 * hub_radius), 12);
   // An odd phase keeps the prism's edges off the generators' rays.
-  const geom::TriangleMesh hub = rod_mesh(a, b, hub_radius, sides, 0.3183);
+  const core::TriangleMesh hub = rod_mesh(a, b, hub_radius, sides, 0.3183);
   if (slab.mesh.empty()) return hub;
   return mesh_union(hub, slab.mesh);
 }

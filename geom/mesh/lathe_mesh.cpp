@@ -2,10 +2,11 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
-geom::TriangleMesh lathe_mesh(const geom::Vec3& origin, const geom::Vec3& axis,
+core::TriangleMesh lathe_mesh(const geom::Vec3& origin, const geom::Vec3& axis,
                               const std::vector<std::array<double, 2>>& profile, int segments, double phase) {
   const std::size_t np = profile.size();
   if (segments < 3 || np < 3 || std::abs(axis.norm() - 1) > 1e-9)
@@ -20,7 +21,7 @@ geom::TriangleMesh lathe_mesh(const geom::Vec3& origin, const geom::Vec3& axis,
   }
   const geom::Vec3 u = geom::any_perpendicular(axis), v = axis.cross(u);
   const auto n = static_cast<std::uint32_t>(segments);
-  geom::TriangleMesh m;
+  core::TriangleMesh m;
   std::vector<std::uint32_t> first(np);  // first vertex of each profile point's ring (or its pole)
   for (std::size_t k = 0; k < np; ++k) {
     first[k] = static_cast<std::uint32_t>(m.vertices.size());

@@ -9,7 +9,7 @@
 
 namespace screwmesh::mesh {
 
-std::vector<std::array<int, 2>> colliding_links(const std::array<geom::TriangleMesh, 4>& links) {
+std::vector<std::array<int, 2>> colliding_links(const std::array<core::TriangleMesh, 4>& links) {
   return detail::intersecting_pairs({links.begin(), links.end()});
 }
 

@@ -21,7 +21,7 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-SurfaceMesh to_surface_mesh(const geom::TriangleMesh& m, const char* what) {
+SurfaceMesh to_surface_mesh(const core::TriangleMesh& m, const char* what) {
   SurfaceMesh sm;
   sm.reserve(m.vertices.size(), 3 * m.triangles.size() / 2, m.triangles.size());
   for (const auto& v : m.vertices) sm.add_vertex(K::Point_3(v.x(), v.y(), v.z()));
@@ -50,8 +50,8 @@ void remove_slivers(SurfaceMesh& sm) {
 }
 
 // sm's vertices and faces as they are (collect_garbage first).
-geom::TriangleMesh plain(const SurfaceMesh& sm) {
-  geom::TriangleMesh m;
+core::TriangleMesh plain(const SurfaceMesh& sm) {
+  core::TriangleMesh m;
   m.vertices.reserve(sm.number_of_vertices());
   for (auto v : sm.vertices()) {
     const auto& p = sm.point(v);
@@ -74,7 +74,7 @@ void reorder(SurfaceMesh& sm) {
   sm = to_surface_mesh(canonical_order(plain(sm)), "canonical order");
 }
 
-geom::TriangleMesh to_triangle_mesh(SurfaceMesh& sm) {
+core::TriangleMesh to_triangle_mesh(SurfaceMesh& sm) {
   reorder(sm);
   remove_slivers(sm);
   sm.collect_garbage();
@@ -99,7 +99,7 @@ SurfaceMesh unite_range(std::vector<SurfaceMesh>& meshes, std::size_t lo, std::s
   return unite(a, b);
 }
 
-SurfaceMesh unite_all(const std::vector<geom::TriangleMesh>& solids, const char* what) {
+SurfaceMesh unite_all(const std::vector<core::TriangleMesh>& solids, const char* what) {
   std::vector<SurfaceMesh> meshes;
   meshes.reserve(solids.size());
   for (const auto& s : solids)
@@ -110,17 +110,17 @@ SurfaceMesh unite_all(const std::vector<geom::TriangleMesh>& solids, const char*
 
 }  // namespace
 
-geom::TriangleMesh mesh_union(const std::vector<geom::TriangleMesh>& solids) {
+core::TriangleMesh mesh_union(const std::vector<core::TriangleMesh>& solids) {
   SurfaceMesh u = unite_all(solids, "mesh_union");
   return to_triangle_mesh(u);
 }
 
-geom::TriangleMesh mesh_union(const geom::TriangleMesh& a, const geom::TriangleMesh& b) {
-  return mesh_union(std::vector<geom::TriangleMesh>{a, b});
+core::TriangleMesh mesh_union(const core::TriangleMesh& a, const core::TriangleMesh& b) {
+  return mesh_union(std::vector<core::TriangleMesh>{a, b});
 }
 
-geom::TriangleMesh mesh_difference(const geom::TriangleMesh& solid,
-                                   const std::vector<geom::TriangleMesh>& cutters) {
+core::TriangleMesh mesh_difference(const core::TriangleMesh& solid,
+                                   const std::vector<core::TriangleMesh>& cutters) {
   SurfaceMesh a = to_surface_mesh(solid, "mesh_difference");
   SurfaceMesh b = unite_all(cutters, "mesh_difference");
   if (b.is_empty()) return to_triangle_mesh(a);

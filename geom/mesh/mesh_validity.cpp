@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cgal_queries.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -41,7 +42,7 @@ std::uint8_t corner_of(const Triangle& t, std::uint32_t v) {
 
 // Edge classification and the fans around each vertex: corners (3 f + i) of triangles that share
 // a manifold edge are joined; a vertex whose corners fall into more than one set has several fans.
-void check_edges_and_fans(const geom::TriangleMesh& mesh, MeshValidity& r) {
+void check_edges_and_fans(const core::TriangleMesh& mesh, MeshValidity& r) {
   const auto& tris = mesh.triangles;
   std::vector<HalfEdge> edges;
   edges.reserve(3 * tris.size());
@@ -93,7 +94,7 @@ void check_edges_and_fans(const geom::TriangleMesh& mesh, MeshValidity& r) {
 
 // Components (triangles sharing a vertex) and, for a closed manifold, the genus from the Euler
 // characteristic of each component: χ = V − E + F = 2 − 2g with E = 3F/2.
-void count_components_and_genus(const geom::TriangleMesh& mesh, MeshValidity& r) {
+void count_components_and_genus(const core::TriangleMesh& mesh, MeshValidity& r) {
   const std::size_t nv = mesh.vertices.size();
   DisjointSets sets(nv);
   std::vector<char> used(nv, 0);
@@ -120,7 +121,7 @@ void count_components_and_genus(const geom::TriangleMesh& mesh, MeshValidity& r)
 }
 
 // Signed volume by the divergence theorem, about the first vertex to limit cancellation.
-double signed_volume(const geom::TriangleMesh& mesh, std::vector<double>* per_component,
+double signed_volume(const core::TriangleMesh& mesh, std::vector<double>* per_component,
                      const std::vector<std::uint32_t>& component_of_face) {
   if (mesh.triangles.empty()) return 0.0;
   const geom::Vec3 o = mesh.vertices[mesh.triangles[0][0]];
@@ -136,7 +137,7 @@ double signed_volume(const geom::TriangleMesh& mesh, std::vector<double>* per_co
 
 // Without exact self-intersection freedom does_bound_a_volume is undefined; then each connected
 // component must enclose positive volume on its own.
-bool every_component_positive(const geom::TriangleMesh& mesh) {
+bool every_component_positive(const core::TriangleMesh& mesh) {
   DisjointSets sets(mesh.vertices.size());
   for (const auto& t : mesh.triangles) {
     sets.unite(t[0], t[1]);
@@ -153,7 +154,7 @@ bool every_component_positive(const geom::TriangleMesh& mesh) {
 
 }  // namespace
 
-MeshValidity check_mesh(const geom::TriangleMesh& mesh) {
+MeshValidity check_mesh(const core::TriangleMesh& mesh) {
   MeshValidity r;
   r.triangles = mesh.triangles.size();
   for (const auto& t : mesh.triangles)

@@ -5,10 +5,11 @@
 #include <stdexcept>
 
 #include "screwmesh/mesh/lathe_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
-geom::TriangleMesh rod_mesh(const geom::Vec3& a, const geom::Vec3& b, double radius, int segments,
+core::TriangleMesh rod_mesh(const geom::Vec3& a, const geom::Vec3& b, double radius, int segments,
                             double phase) {
   const geom::Vec3 axis = b - a;
   if (!(axis.norm() > 0.0) || !(radius > 0.0) || segments < 3 || !axis.allFinite())

@@ -1,10 +1,11 @@
 #include "screwmesh/mesh/ruled_surface_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
-geom::TriangleMesh ruled_surface_mesh(const RuledSurface& s, const RuledSurfaceSampling& sampling) {
+core::TriangleMesh ruled_surface_mesh(const RuledSurface& s, const RuledSurfaceSampling& sampling) {
   const std::size_t nu = sampling.u.size(), nt = sampling.t.size();
-  geom::TriangleMesh mesh;
+  core::TriangleMesh mesh;
   if (nu < 2 || nt < 2) return mesh;
   mesh.vertices.resize(nu * nt);
   for (std::size_t i = 0; i < nu; ++i) {
@@ -27,7 +28,7 @@ geom::TriangleMesh ruled_surface_mesh(const RuledSurface& s, const RuledSurfaceS
   return mesh;
 }
 
-geom::TriangleMesh ruled_surface_mesh(const RuledSurface& s, double chordal_error) {
+core::TriangleMesh ruled_surface_mesh(const RuledSurface& s, double chordal_error) {
   return ruled_surface_mesh(s, sample_ruled_surface(s, chordal_error));
 }
 

@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "length_checks.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -49,7 +50,7 @@ struct Refiner {
 
 void check_range(double lo, double hi, const char* field) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
-    throw geom::InputError(field, "must be a finite range with lower < upper");
+    throw core::InputError(field, "must be a finite range with lower < upper");
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Wrap = CGAL::Surface_mesh<Point>;
 
-geom::TriangleMesh to_triangle_mesh(const Wrap& w) {
-  geom::TriangleMesh out;
+core::TriangleMesh to_triangle_mesh(const Wrap& w) {
+  core::TriangleMesh out;
   out.vertices.reserve(w.number_of_vertices());
   std::vector<std::uint32_t> index(w.num_vertices(), 0);
   for (const auto v : w.vertices()) {
@@ -38,13 +38,13 @@ geom::TriangleMesh to_triangle_mesh(const Wrap& w) {
 
 }  // namespace
 
-geom::TriangleMesh ruled_surface_wrap(const RuledSurface& s, double thickness, double chordal_error,
+core::TriangleMesh ruled_surface_wrap(const RuledSurface& s, double thickness, double chordal_error,
                                       double alpha) {
   detail::require_positive_length(thickness, "thickness");
   detail::require_positive_length(chordal_error, "chordal_error");
   detail::require_positive_length(alpha, "alpha");
   const double offset = 0.5 * thickness;
-  const geom::TriangleMesh surface = ruled_surface_mesh(s, chordal_error);
+  const core::TriangleMesh surface = ruled_surface_mesh(s, chordal_error);
   std::vector<Point> points;
   points.reserve(surface.vertices.size());
   for (const auto& v : surface.vertices) points.emplace_back(v.x(), v.y(), v.z());

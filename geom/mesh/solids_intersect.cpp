@@ -4,7 +4,7 @@
 
 namespace screwmesh::mesh {
 
-bool solids_intersect(const geom::TriangleMesh& a, const geom::TriangleMesh& b) {
+bool solids_intersect(const core::TriangleMesh& a, const core::TriangleMesh& b) {
   return detail::solids_intersect(a, b);
 }
 

@@ -4,10 +4,11 @@
 #include <stdexcept>
 
 #include "screwmesh/mesh/lathe_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
-geom::TriangleMesh sphere_mesh(const geom::Vec3& center, double radius, int segments, const geom::Vec3& pole,
+core::TriangleMesh sphere_mesh(const geom::Vec3& center, double radius, int segments, const geom::Vec3& pole,
                                double phase) {
   if (!(radius > 0.0) || segments < 4 || segments % 2 != 0)
     throw std::invalid_argument("sphere_mesh: needs radius > 0 and an even segments >= 4");

@@ -3,11 +3,12 @@
 #include <cmath>
 #include <string>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/mesh_union.h"
 #include "screwmesh/mesh/rod_mesh.h"
 #include "screwmesh/mesh/sphere_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -23,7 +24,7 @@ double longest_edge(const std::array<geom::Vec3, 4>& p) {
 void require_finite(const std::array<geom::Vec3, 4>& p) {
   for (int i = 0; i < 4; ++i)
     if (!p[i].allFinite())
-      throw geom::InputError("tetrahedron", "vertex " + std::to_string(i) + " is not finite");
+      throw core::InputError("tetrahedron", "vertex " + std::to_string(i) + " is not finite");
 }
 
 // The Bennett tetrahedron is symmetric under a half turn, so its rods and nodes would line up
@@ -45,13 +46,13 @@ geom::Vec3 node_pole(const std::array<geom::Vec3, 4>& p, int i) {
 
 }  // namespace
 
-geom::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& p) {
+core::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& p) {
   require_finite(p);
   const double six_volume = (p[1] - p[0]).dot((p[2] - p[0]).cross(p[3] - p[0]));
   const double l = longest_edge(p);
   if (!(std::abs(six_volume) > 6e-9 * l * l * l))
-    throw geom::InputError("tetrahedron", "the four vertices are coplanar (no solid to build)");
-  geom::TriangleMesh m;
+    throw core::InputError("tetrahedron", "the four vertices are coplanar (no solid to build)");
+  core::TriangleMesh m;
   m.vertices.assign(p.begin(), p.end());
   // With (p1 − p0)·((p2 − p0)×(p3 − p0)) > 0 these faces are counter-clockwise seen from outside.
   m.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
@@ -76,19 +77,19 @@ double tetrahedron_node_radius(const std::array<geom::Vec3, 4>& p, int i, double
   return std::max(ratio * r, 1.15 * widest_overlap);
 }
 
-geom::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& p, double rod_radius,
+core::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& p, double rod_radius,
                                      double chordal_error, double node_radius_ratio) {
   require_finite(p);
   if (!(rod_radius > 0) || !(chordal_error > 0) || !(node_radius_ratio >= 1))
-    throw geom::InputError("tetrahedron", "needs rod radius > 0, chordal error > 0, node ratio >= 1");
+    throw core::InputError("tetrahedron", "needs rod radius > 0, chordal error > 0, node ratio >= 1");
   std::array<double, 4> node;
   for (int i = 0; i < 4; ++i) node[i] = tetrahedron_node_radius(p, i, rod_radius, node_radius_ratio);
-  std::vector<geom::TriangleMesh> parts;
+  std::vector<core::TriangleMesh> parts;
   for (int k = 0; k < 6; ++k) {
     const int a = kEdges[k][0], b = kEdges[k][1];
     const geom::Vec3 u = (p[b] - p[a]).normalized();
     if (!((p[b] - p[a]).norm() > node[a] + node[b]))
-      throw geom::InputError("tetrahedron", "edge " + std::to_string(a) + "-" + std::to_string(b) +
+      throw core::InputError("tetrahedron", "edge " + std::to_string(a) + "-" + std::to_string(b) +
                                                 " is not longer than the radii of its two nodes");
     // Each rod ends inside its nodes, half a node radius from the vertex (its end disc, within
     // 0.9 node radii, stays inside), so that no two rod ends touch; phases differ from rod to rod.

@@ -11,6 +11,8 @@
 #include "mesh_fixtures.h"
 #include "screwmesh/export/mesh_format.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
@@ -124,13 +126,13 @@ double signed_volume(const TriangleMesh& m) {
   return v;
 }
 
-// One file per format the tool writes (io::write_mesh), named STEM-FORMAT.EXT, in all_formats() order.
+// One file per format the tool writes (export_::write_mesh), named STEM-FORMAT.EXT, in all_formats() order.
 std::vector<fs::path> write_every_format(const fs::path& dir, const std::string& stem,
-                                         const std::vector<geom::Part>& parts) {
+                                         const std::vector<core::Part>& parts) {
   std::vector<fs::path> files;
-  for (const auto f : io::all_formats()) {
-    files.push_back(dir / (stem + "-" + std::string(io::format_name(f)) + std::string(io::extension(f))));
-    io::write_mesh(parts, files.back(), f);
+  for (const auto f : export_::all_formats()) {
+    files.push_back(dir / (stem + "-" + std::string(export_::format_name(f)) + std::string(export_::extension(f))));
+    export_::write_mesh(parts, files.back(), f);
   }
   return files;
 }
@@ -144,7 +146,7 @@ std::string check_command(const std::vector<fs::path>& files) {
 TEST(CliCheck, EveryFormatTheToolWritesReadsBackValidWithItsCountAndVolume) {
   // Two parts, so that the formats that keep parts apart (OBJ, glTF, 3MF) are read whole.
   TempDir dir;
-  const std::vector<geom::Part> parts = {{"torus", torus_mesh(10, 3, 24, 12), Vec3(0.2, 0.3, 0.9)},
+  const std::vector<core::Part> parts = {{"torus", torus_mesh(10, 3, 24, 12), Vec3(0.2, 0.3, 0.9)},
                                          {"box", box_at(Vec3(20.5, -1.25, 0.75), Vec3(2, 3, 4)), Vec3(0.8, 0.1, 0.1)}};
   const std::size_t triangles = 24 * 12 * 2 + 12;
   const double volume = signed_volume(parts[0].mesh) + 24.0;
@@ -202,19 +204,19 @@ TEST(CliCheck, OpenOrFlippedMeshInEveryFormatExitsThreeWithTheFlagThatFails) {
 
 TEST(CliCheck, UnreadableFileOfAnyKindIsOneErrorLineNamingIt) {
   TempDir dir;
-  const geom::Part cube{"cube", box_at(Vec3::Zero(), Vec3::Ones()), Vec3(1, 0, 0)};
+  const core::Part cube{"cube", box_at(Vec3::Zero(), Vec3::Ones()), Vec3(1, 0, 0)};
   const auto good = dir.path / "good.stl";
-  io::write_mesh(std::span(&cube, 1), good, io::MeshFormat::stl_binary);
+  export_::write_mesh(std::span(&cube, 1), good, export_::MeshFormat::stl_binary);
   // Truncated copies of files the tool writes, a directory, an empty file, text in a .3mf.
   std::vector<fs::path> bad = {dir.path / "a-directory.stl", dir.path / "empty.ply", dir.path / "text.3mf"};
   fs::create_directories(bad[0]);
   std::ofstream(bad[1]).flush();
   std::ofstream(bad[2]) << "not a zip package";
-  for (const auto f : {io::MeshFormat::stl_binary, io::MeshFormat::glb, io::MeshFormat::threemf}) {
-    const auto whole = dir.path / ("whole" + std::string(io::extension(f)));
-    io::write_mesh(std::span(&cube, 1), whole, f);
+  for (const auto f : {export_::MeshFormat::stl_binary, export_::MeshFormat::glb, export_::MeshFormat::threemf}) {
+    const auto whole = dir.path / ("whole" + std::string(export_::extension(f)));
+    export_::write_mesh(std::span(&cube, 1), whole, f);
     const std::string bytes = slurp(whole);
-    bad.push_back(dir.path / ("truncated-" + std::string(io::format_name(f)) + std::string(io::extension(f))));
+    bad.push_back(dir.path / ("truncated-" + std::string(export_::format_name(f)) + std::string(export_::extension(f))));
     std::ofstream(bad.back(), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   }
   for (const auto& path : bad) {
@@ -237,7 +239,7 @@ namespace {
 // `check -`: the bytes on standard input, their format told by the bytes, read as a file would be.
 TEST(CliCheck, StandardInputIsReadInEveryFormatAndAnythingElseIsOneErrorLine) {
   TempDir dir;
-  const std::vector<geom::Part> parts = {{"torus", torus_mesh(10, 3, 24, 12), Vec3(0.2, 0.3, 0.9)}};
+  const std::vector<core::Part> parts = {{"torus", torus_mesh(10, 3, 24, 12), Vec3(0.2, 0.3, 0.9)}};
   for (const fs::path& file : write_every_format(dir.path, "solid", parts)) {
     SCOPED_TRACE(file.filename().string());
     const auto r = run_cli("check -", slurp(file));

@@ -9,11 +9,12 @@
 #include <utility>
 
 #include "simple_meshes.h"  // box_mesh (tests/support, header-only)
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::test {
 
-using geom::TriangleMesh;
+using core::TriangleMesh;
 using geom::Vec3;
 
 // An axis-aligned cube of edge `size` centred at c, 12 triangles.

@@ -9,6 +9,7 @@
 
 #include "export_fixture.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::test {
 namespace {
@@ -76,7 +77,7 @@ class ThreeMf : public ScratchDir {};
 TEST_F(ThreeMf, Lib3mfReadsUnitsBuildItemsNamesColoursAndCoordinates) {
   const auto parts = three_parts();
   const auto path = dir / "assembly.3mf";
-  io::write_mesh(parts, path, io::MeshFormat::threemf);
+  export_::write_mesh(parts, path, export_::MeshFormat::threemf);
   DWORD unit = 99;
   const auto objects = read_with_lib3mf(path, unit);
   EXPECT_EQ(unit, DWORD(MODELUNIT_MILLIMETER));

@@ -8,7 +8,9 @@
 #include "export_fixture.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_mesh.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
@@ -54,7 +56,7 @@ class ThreeMfUnits : public ScratchDir {};
 
 TEST_F(ThreeMfUnits, WrittenInMillimetres) {
   const auto path = dir / "parts.3mf";
-  io::write_mesh(three_parts(), path, io::MeshFormat::threemf);
+  export_::write_mesh(three_parts(), path, export_::MeshFormat::threemf);
   EXPECT_NE(read_zip_entry(path, kModelPart).find("unit=\"millimeter\""), std::string::npos);
 }
 
@@ -65,9 +67,9 @@ TEST_F(ThreeMfUnits, EverySpecifiedUnitScalesThePartsOnImport) {
   for (const auto& [unit, mm] : units) {
     SCOPED_TRACE(unit);
     const auto path = dir / (std::string(unit) + ".3mf");
-    io::write_mesh(parts, path, io::MeshFormat::threemf);
+    export_::write_mesh(parts, path, export_::MeshFormat::threemf);
     edit_model(path, "unit=\"millimeter\"", std::string("unit=\"") + unit + "\"");
-    const auto back = io::import_parts(path);
+    const auto back = export_::import_parts(path);
     ASSERT_EQ(back.size(), parts.size());
     for (std::size_t i = 0; i < parts.size(); ++i) {
       EXPECT_EQ(back[i].name, parts[i].name);
@@ -79,23 +81,23 @@ TEST_F(ThreeMfUnits, EverySpecifiedUnitScalesThePartsOnImport) {
 }
 
 TEST_F(ThreeMfUnits, NoUnitAttributeMeansMillimetres) {
-  const geom::Part part{"cube", cube(3.0, Vec3(1, 2, 3)), Vec3(1, 0, 0)};
+  const core::Part part{"cube", cube(3.0, Vec3(1, 2, 3)), Vec3(1, 0, 0)};
   const auto path = dir / "cube.3mf";
-  io::write_mesh(std::span(&part, 1), path, io::MeshFormat::threemf);
+  export_::write_mesh(std::span(&part, 1), path, export_::MeshFormat::threemf);
   edit_model(path, "unit=\"millimeter\"", "");
   ASSERT_EQ(read_zip_entry(path, kModelPart).find("unit="), std::string::npos);
-  EXPECT_LT(box_distance(bounding_box(io::import_mesh(path)), bounding_box(part.mesh)), 1e-6);
+  EXPECT_LT(box_distance(bounding_box(export_::import_mesh(path)), bounding_box(part.mesh)), 1e-6);
 }
 
 TEST_F(ThreeMfUnits, UnknownUnitIsAnInputErrorNamingTheFile) {
-  const geom::Part part{"cube", cube(3.0, Vec3(1, 2, 3)), Vec3(1, 0, 0)};
+  const core::Part part{"cube", cube(3.0, Vec3(1, 2, 3)), Vec3(1, 0, 0)};
   const auto path = dir / "cube.3mf";
-  io::write_mesh(std::span(&part, 1), path, io::MeshFormat::threemf);
+  export_::write_mesh(std::span(&part, 1), path, export_::MeshFormat::threemf);
   edit_model(path, "unit=\"millimeter\"", "unit=\"furlong\"");
   try {
-    io::import_parts(path);
+    export_::import_parts(path);
     ADD_FAILURE() << "an unknown unit was accepted";
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, path.string());
     EXPECT_NE(std::string(e.what()).find("furlong"), std::string::npos) << e.what();
   }

@@ -21,7 +21,7 @@ class AtomicWrites : public ScratchDir {};
 TEST_F(AtomicWrites, TemporariesLiveBesideTheTargetUntilCommit) {
   const auto target = dir / "a.txt";
   {
-    io::AtomicOutput out;
+    export_::AtomicOutput out;
     const auto tmp = out.temporary_for(target);
     EXPECT_EQ(tmp.parent_path(), dir);  // same directory: rename is atomic
     EXPECT_EQ(out.temporary_for(target), tmp);
@@ -37,7 +37,7 @@ TEST_F(AtomicWrites, WriterThatThrowsHalfWayLeavesNothingAndKeepsTheOldFile) {
   const auto target = dir / "b.txt";
   std::ofstream(target) << "old";
   try {
-    io::AtomicOutput out;
+    export_::AtomicOutput out;
     std::ofstream(out.temporary_for(target)) << "half of the ne";
     throw std::runtime_error("disk on fire");
   } catch (const std::runtime_error&) {
@@ -49,21 +49,21 @@ TEST_F(AtomicWrites, WriterThatThrowsHalfWayLeavesNothingAndKeepsTheOldFile) {
 TEST_F(AtomicWrites, FailedRenameUndoesTheWholeCommit) {
   // The second target is a non-empty directory: rename onto it fails after the first succeeded.
   fs::create_directories(dir / "second" / "occupied");
-  io::AtomicOutput out;
+  export_::AtomicOutput out;
   std::ofstream(out.temporary_for(dir / "first")) << "1";
   std::ofstream(out.temporary_for(dir / "second")) << "2";
-  EXPECT_THROW(out.commit(), io::ExportError);
+  EXPECT_THROW(out.commit(), export_::ExportError);
   EXPECT_EQ(listing(), std::vector<std::string>{"second"});
   EXPECT_TRUE(fs::is_directory(dir / "second" / "occupied"));
 }
 
 TEST_F(AtomicWrites, EveryFormatFailingOntoADirectoryLeavesNoTrace) {
   const auto parts = three_parts();
-  for (const auto f : io::all_formats()) {
-    SCOPED_TRACE(std::string(io::format_name(f)));
-    const auto target = dir / ("scene" + std::string(io::extension(f)));
+  for (const auto f : export_::all_formats()) {
+    SCOPED_TRACE(std::string(export_::format_name(f)));
+    const auto target = dir / ("scene" + std::string(export_::extension(f)));
     fs::create_directories(target / "occupied");
-    EXPECT_THROW(io::write_mesh(parts, target, f), io::ExportError);
+    EXPECT_THROW(export_::write_mesh(parts, target, f), export_::ExportError);
     EXPECT_EQ(listing(), std::vector<std::string>{target.filename().string()});
     fs::remove_all(target);
   }
@@ -71,21 +71,21 @@ TEST_F(AtomicWrites, EveryFormatFailingOntoADirectoryLeavesNoTrace) {
 
 TEST_F(AtomicWrites, ObjWhoseMaterialFileCannotBePlacedWritesNeitherFile) {
   fs::create_directories(dir / "scene.mtl" / "occupied");
-  EXPECT_THROW(io::write_mesh(three_parts(), dir / "scene.obj", io::MeshFormat::obj), io::ExportError);
+  EXPECT_THROW(export_::write_mesh(three_parts(), dir / "scene.obj", export_::MeshFormat::obj), export_::ExportError);
   EXPECT_EQ(listing(), std::vector<std::string>{"scene.mtl"});
 }
 
 TEST_F(AtomicWrites, MissingDirectoryIsAnExportErrorAndCreatesNothing) {
-  for (const auto f : io::all_formats()) {
-    SCOPED_TRACE(std::string(io::format_name(f)));
-    EXPECT_THROW(io::write_mesh(three_parts(), dir / "no" / ("x" + std::string(io::extension(f))), f),
-                 io::ExportError);
+  for (const auto f : export_::all_formats()) {
+    SCOPED_TRACE(std::string(export_::format_name(f)));
+    EXPECT_THROW(export_::write_mesh(three_parts(), dir / "no" / ("x" + std::string(export_::extension(f))), f),
+                 export_::ExportError);
   }
   EXPECT_TRUE(listing().empty());
 }
 
 TEST_F(AtomicWrites, ObjReferencesItsMaterialFileByItsFinalName) {
-  io::write_mesh(three_parts(), dir / "scene.obj", io::MeshFormat::obj);
+  export_::write_mesh(three_parts(), dir / "scene.obj", export_::MeshFormat::obj);
   EXPECT_EQ(listing(), (std::vector<std::string>{"scene.mtl", "scene.obj"}));
   EXPECT_NE(slurp(dir / "scene.obj").find("mtllib scene.mtl"), std::string::npos);
 }

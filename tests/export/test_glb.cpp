@@ -11,6 +11,8 @@
 #include "gltf_validator.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
@@ -32,7 +34,7 @@ class Glb : public ScratchDir {};
 TEST_F(Glb, PositionsAreInMetresAndEveryPartHasANodeMeshAndColour) {
   const auto parts = three_parts();
   const auto path = dir / "assembly.glb";
-  io::write_mesh(parts, path, io::MeshFormat::glb);
+  export_::write_mesh(parts, path, export_::MeshFormat::glb);
   const auto j = glb_json(path);
   ASSERT_EQ(j["meshes"].size(), parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -59,13 +61,13 @@ TEST_F(Glb, PositionsAreInMetresAndEveryPartHasANodeMeshAndColour) {
 
 TEST_F(Glb, AwkwardNamesAndSinglePartsWriteAndReadBack) {
   // Names that stress the JSON writer: quotes, backslashes, non-ASCII, a name equal to the file's.
-  const std::vector<geom::Part> parts = {
+  const std::vector<core::Part> parts = {
       {"link-1 \"quoted\" \\ back", cube(1.0, Vec3(0, 0, 0)), Vec3(1, 1, 1)},
       {"cylindroïde-β", icosphere(1.0, Vec3(3, 0, 0), 1), Vec3(0, 0, 0)},
       {"awkward", torus(2.0, 0.5, Vec3(-5, 0, 0), 12, 8), Vec3(0.5, 0.25, 0.125)}};
   const auto path = dir / "awkward.glb";
-  io::write_mesh(parts, path, io::MeshFormat::glb);
-  const auto back = io::import_parts(path);
+  export_::write_mesh(parts, path, export_::MeshFormat::glb);
+  const auto back = export_::import_parts(path);
   ASSERT_EQ(back.size(), parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) EXPECT_EQ(back[i].name, parts[i].name);
 }
@@ -73,10 +75,10 @@ TEST_F(Glb, AwkwardNamesAndSinglePartsWriteAndReadBack) {
 TEST_F(Glb, KhronosValidatorFindsNoErrorWarningOrInfo) {
   const auto parts = three_parts();
   std::vector<std::filesystem::path> files = {dir / "assembly.glb"};
-  io::write_mesh(parts, files[0], io::MeshFormat::glb);
+  export_::write_mesh(parts, files[0], export_::MeshFormat::glb);
   for (const auto& p : parts) {
     files.push_back(dir / (p.name + ".glb"));
-    io::write_mesh(std::span(&p, 1), files.back(), io::MeshFormat::glb);
+    export_::write_mesh(std::span(&p, 1), files.back(), export_::MeshFormat::glb);
   }
   expect_gltf_valid(files);
 }

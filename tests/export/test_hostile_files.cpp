@@ -11,7 +11,7 @@
 #include "hostile_files.h"
 #include "scratch_dir.h"
 #include "screwmesh/export/import_mesh.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::test {
 namespace {
@@ -165,9 +165,9 @@ TEST_P(HostileFile, IsRefusedWithAnInputErrorNamingTheFileAndTheFault) {
   const std::string bytes = c.bytes(dir);
   { std::ofstream(path, std::ios::binary) << bytes; }
   try {
-    const auto parts = io::import_parts(path);
+    const auto parts = export_::import_parts(path);
     ADD_FAILURE() << "read " << parts.size() << " parts";
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, path.string());
     EXPECT_NE(e.reason.find(c.reason), std::string::npos) << e.reason;
     EXPECT_EQ(e.reason.find('\n'), std::string::npos) << e.reason;  // one line on stderr

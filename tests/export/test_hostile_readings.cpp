@@ -8,7 +8,9 @@
 #include "hostile_files.h"
 #include "scratch_dir.h"
 #include "screwmesh/export/import_mesh.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
@@ -41,7 +43,7 @@ TEST_F(HostileReading, BigEndianPlyPolygonIsAFanWithTheMeanVertexColour) {
                                         "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
                                         "property uchar red\nproperty uchar green\nproperty uchar blue\n"
                                         "element face 1\nproperty list uchar uint vertex_indices\n", body));
-  const auto parts = io::import_parts(path);
+  const auto parts = export_::import_parts(path);
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].name, "quad");
   EXPECT_EQ(parts[0].mesh.triangle_count(), 2u);
@@ -55,7 +57,7 @@ TEST_F(HostileReading, ObjNegativeAndSlashIndicesGroupsAndMtlColours) {
   const auto path = put("g.obj",
                         "mtllib c.mtl missing.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\n"
                         "o first\nusemtl red\nf 1/1/1 2/2/2 3/3/3 4\ng second\nusemtl blue\nf -5//1 -4//1 -1//1\n");
-  const auto parts = io::import_parts(path);
+  const auto parts = export_::import_parts(path);
   ASSERT_EQ(parts.size(), 2u);
   EXPECT_EQ(parts[0].name, "first");
   EXPECT_EQ(parts[0].mesh.triangle_count(), 2u);  // the quad as a fan
@@ -68,10 +70,10 @@ TEST_F(HostileReading, ObjNegativeAndSlashIndicesGroupsAndMtlColours) {
 }
 
 TEST_F(HostileReading, ObjWithoutItsMtlIsGreyAndNamedAfterTheFile) {
-  const auto parts = io::import_parts(put("lone.obj", "mtllib gone.mtl\nusemtl x\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  const auto parts = export_::import_parts(put("lone.obj", "mtllib gone.mtl\nusemtl x\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].name, "lone");
-  EXPECT_EQ(parts[0].color, geom::Part{}.color);
+  EXPECT_EQ(parts[0].color, core::Part{}.color);
 }
 
 TEST_F(HostileReading, GlbNodeChainTenThousandDeepIsReadWithoutRecursion) {
@@ -79,7 +81,7 @@ TEST_F(HostileReading, GlbNodeChainTenThousandDeepIsReadWithoutRecursion) {
   j["nodes"] = json::array();
   for (int i = 0; i < 10000; ++i) j["nodes"].push_back({{"children", {i + 1}}, {"translation", {0.001, 0, 0}}});
   j["nodes"].push_back({{"name", "leaf"}, {"mesh", 0}});
-  const auto parts = io::import_parts(put("deep.glb", glb(j, triangle_bin())));
+  const auto parts = export_::import_parts(put("deep.glb", glb(j, triangle_bin())));
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].name, "leaf");
   EXPECT_NEAR(parts[0].mesh.vertices[0].x(), 10000.0, 1e-6);  // 10000 × 1 mm along x
@@ -89,7 +91,7 @@ TEST_F(HostileReading, GlbStripUnderTrsIsReadInMillimetresZUp) {
   json j = triangle_gltf();
   j["nodes"][0]["translation"] = {0, 0.5, 0};  // glTF +Y up: the model's +Z
   j["meshes"][0]["primitives"][0]["mode"] = 5;
-  const auto parts = io::import_parts(put("strip.glb", glb(j, triangle_bin())));
+  const auto parts = export_::import_parts(put("strip.glb", glb(j, triangle_bin())));
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].mesh.triangle_count(), 1u);
   EXPECT_NEAR(parts[0].mesh.vertices[0].z(), 500.0, 1e-9);
@@ -104,7 +106,7 @@ TEST_F(HostileReading, ThreeMfComponentsTransformsColoursAndEntities) {
           R"(<object id="2" name="pair &amp; &#x3b2;" pid="7" pindex="1"><components><component objectid="1"/>)"
           R"(<component objectid="1" transform="1 0 0 0 1 0 0 0 1 10 0 0"/></components></object>)",
       R"(<item objectid="2" transform="1 0 0 0 1 0 0 0 1 0 0 5"/>)");
-  const auto parts = io::import_parts(put("c.3mf", zip_bytes(dir / "z.zip", {{"3D/3dmodel.model", model}})));
+  const auto parts = export_::import_parts(put("c.3mf", zip_bytes(dir / "z.zip", {{"3D/3dmodel.model", model}})));
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].name, "pair & \xce\xb2");
   EXPECT_EQ(parts[0].color, geom::Vec3(0, 1, 0));
@@ -118,17 +120,17 @@ TEST_F(HostileReading, ZipBombIsRefusedAtTheInflatedByteCap) {
   const std::string model = model_xml(std::string(32 << 20, ' '), "");
   const std::string bytes = zip_bytes(dir / "bomb.zip", {{"3D/3dmodel.model", model}});
   EXPECT_LT(bytes.size(), 1u << 20);
-  io::ReadLimits limits;
+  export_::ReadLimits limits;
   limits.inflated_bytes = 8 << 20;
   try {
-    io::read_mesh_bytes(bytes, ".3mf", "bomb", "bomb.3mf", limits, [](const std::string&) { return std::nullopt; });
+    export_::read_mesh_bytes(bytes, ".3mf", "bomb", "bomb.3mf", limits, [](const std::string&) { return std::nullopt; });
     ADD_FAILURE() << "a zip bomb was read";
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(e.reason.find("inflates to more than the"), std::string::npos) << e.reason;
   }
   limits.inflated_bytes = 64 << 20;  // the same package under a cap it stays within: read, no triangle
-  EXPECT_THROW(io::read_mesh_bytes(bytes, ".3mf", "bomb", "bomb.3mf", limits, [](const std::string&) { return std::nullopt; }),
-               geom::InputError);
+  EXPECT_THROW(export_::read_mesh_bytes(bytes, ".3mf", "bomb", "bomb.3mf", limits, [](const std::string&) { return std::nullopt; }),
+               core::InputError);
 }
 
 // An entry whose directory declares 4 GiB inflated is refused before one byte is inflated.
@@ -139,9 +141,9 @@ TEST_F(HostileReading, HugeDeclaredEntrySizeIsRefusedBeforeReading) {
   std::memcpy(bytes.data() + central + 24, "\xf0\xff\xff\xff", 4);  // uncompressed size
   const auto path = put("declared.3mf", bytes);
   try {
-    io::import_parts(path);
+    export_::import_parts(path);
     ADD_FAILURE() << "read";
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, path.string());
     EXPECT_TRUE(e.reason.find("4294967280") != std::string::npos || e.reason.find("not a readable 3MF") != std::string::npos)
         << e.reason;
@@ -152,9 +154,9 @@ TEST_F(HostileReading, FileOverTheByteLimitIsRefusedBeforeItIsRead) {
   const auto path = dir / "sparse.stl";
   std::filesystem::resize_file(put("sparse.stl", ""), (std::uintmax_t(1) << 30) + 1);  // sparse: no disk used
   try {
-    io::import_parts(path);
+    export_::import_parts(path);
     ADD_FAILURE() << "read";
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(e.reason.find("over the reading limit of 1073741824"), std::string::npos) << e.reason;
   }
 }

@@ -8,19 +8,19 @@ namespace screwmesh::test {
 namespace {
 
 TEST(MeshFormat, NamesParseBackAndFormatsThatDoNotReimportAreNotOffered) {
-  for (const auto f : io::all_formats()) EXPECT_EQ(io::parse_format(io::format_name(f)), f);
-  EXPECT_EQ(io::all_formats().size(), 6u);
+  for (const auto f : export_::all_formats()) EXPECT_EQ(export_::parse_format(export_::format_name(f)), f);
+  EXPECT_EQ(export_::all_formats().size(), 6u);
   for (const char* name : {"fbx", "stp", "step", "stlb", "glb2", "STL", ""})
-    EXPECT_EQ(io::parse_format(name), std::nullopt) << name;
+    EXPECT_EQ(export_::parse_format(name), std::nullopt) << name;
 }
 
 TEST(MeshFormat, OnlyGltfIsInMetresAndItsFilesAreJudgedSoByExtension) {
-  for (const auto f : io::all_formats())
-    EXPECT_EQ(io::file_units_per_millimetre(f), f == io::MeshFormat::glb ? 1e-3 : 1.0) << io::format_name(f);
-  EXPECT_EQ(io::file_units_per_millimetre(std::filesystem::path("a/b.GLB")), 1e-3);
-  EXPECT_EQ(io::file_units_per_millimetre(std::filesystem::path("b.gltf")), 1e-3);
+  for (const auto f : export_::all_formats())
+    EXPECT_EQ(export_::file_units_per_millimetre(f), f == export_::MeshFormat::glb ? 1e-3 : 1.0) << export_::format_name(f);
+  EXPECT_EQ(export_::file_units_per_millimetre(std::filesystem::path("a/b.GLB")), 1e-3);
+  EXPECT_EQ(export_::file_units_per_millimetre(std::filesystem::path("b.gltf")), 1e-3);
   for (const char* p : {"b.stl", "b.obj", "b.ply", "b.3mf", "glb"})
-    EXPECT_EQ(io::file_units_per_millimetre(std::filesystem::path(p)), 1.0) << p;
+    EXPECT_EQ(export_::file_units_per_millimetre(std::filesystem::path(p)), 1.0) << p;
 }
 
 }  // namespace

@@ -11,11 +11,13 @@
 #include "export_fixture.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
 
-using io::MeshFormat;
+using export_::MeshFormat;
 
 struct Before {
   std::size_t triangles = 0, vertices = 0;
@@ -68,18 +70,18 @@ TEST_P(ReadBackAsBefore, PartsCountsBoxesColoursAndNames) {
   const auto f = GetParam();
   for (const bool assembly : {true, false}) {
     SCOPED_TRACE(assembly ? "assembly" : "one part");
-    const std::span<const geom::Part> written = assembly ? std::span(parts) : std::span(parts).first(1);
-    const auto path = dir / ((assembly ? "assembly" : "cube-1") + std::string(io::extension(f)));
-    io::write_mesh(written, path, f);
+    const std::span<const core::Part> written = assembly ? std::span(parts) : std::span(parts).first(1);
+    const auto path = dir / ((assembly ? "assembly" : "cube-1") + std::string(export_::extension(f)));
+    export_::write_mesh(written, path, f);
     const auto before = read_by_assimp(path, f);
-    const auto now = io::import_parts(path);
+    const auto now = export_::import_parts(path);
     ASSERT_EQ(now.size(), before.size());
     for (std::size_t i = 0; i < now.size(); ++i) {
       SCOPED_TRACE(now[i].name);
       EXPECT_EQ(now[i].mesh.triangle_count(), before[i].triangles);
       EXPECT_EQ(now[i].mesh.vertices.size(), before[i].vertices);
       EXPECT_LT(box_distance(bounding_box(now[i].mesh), before[i].box), 1e-4);  // assimp transformed in float
-      if (io::keeps_parts(f)) {
+      if (export_::keeps_parts(f)) {
         EXPECT_EQ(now[i].name, written[i].name);
         EXPECT_LT((now[i].color - before[i].colour).cwiseAbs().maxCoeff(), 1e-6);
       } else {
@@ -89,8 +91,8 @@ TEST_P(ReadBackAsBefore, PartsCountsBoxesColoursAndNames) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, ReadBackAsBefore, ::testing::ValuesIn(io::all_formats()), [](const auto& info) {
-  std::string n(io::format_name(info.param));
+INSTANTIATE_TEST_SUITE_P(Formats, ReadBackAsBefore, ::testing::ValuesIn(export_::all_formats()), [](const auto& info) {
+  std::string n(export_::format_name(info.param));
   std::replace(n.begin(), n.end(), '-', '_');
   return n == "3mf" ? std::string("threemf") : n;
 });

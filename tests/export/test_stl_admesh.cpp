@@ -9,6 +9,8 @@
 #include "admesh_report.h"
 #include "export_fixture.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
@@ -28,12 +30,12 @@ void expect_clean(const std::map<std::string, double>& r, std::size_t facets, in
   EXPECT_NEAR(r.at("Volume"), volume, 1e-4 * volume);
 }
 
-class StlAdmesh : public ScratchDir, public ::testing::WithParamInterface<io::MeshFormat> {};
+class StlAdmesh : public ScratchDir, public ::testing::WithParamInterface<export_::MeshFormat> {};
 
 TEST_P(StlAdmesh, AssemblyAndPartsNeedNoFixing) {
   const auto parts = three_parts();
   const auto path = dir / "assembly.stl";
-  io::write_mesh(parts, path, GetParam());
+  export_::write_mesh(parts, path, GetParam());
   bool ran = false;
   const auto report = admesh_report(path, ran);
   if (!ran) GTEST_SKIP() << "admesh is not installed";
@@ -47,17 +49,17 @@ TEST_P(StlAdmesh, AssemblyAndPartsNeedNoFixing) {
   for (const auto& p : parts) {
     SCOPED_TRACE(p.name);
     const auto one = dir / (p.name + ".stl");
-    io::write_mesh(std::span(&p, 1), one, GetParam());
+    export_::write_mesh(std::span(&p, 1), one, GetParam());
     expect_clean(admesh_report(one, ran), p.mesh.triangle_count(), 1, signed_volume(p.mesh));
   }
 }
 
 TEST_P(StlAdmesh, AFlippedFacetIsWhatAdmeshReverses) {
   // The check can fail: one facet turned inside out is found and reversed.
-  geom::Part part{"icosphere", icosphere(5.0, Vec3(1, 2, 3), 2), Vec3(0.5, 0.5, 0.5)};
+  core::Part part{"icosphere", icosphere(5.0, Vec3(1, 2, 3), 2), Vec3(0.5, 0.5, 0.5)};
   std::swap(part.mesh.triangles[7][1], part.mesh.triangles[7][2]);
   const auto path = dir / "flipped.stl";
-  io::write_mesh(std::span(&part, 1), path, GetParam());
+  export_::write_mesh(std::span(&part, 1), path, GetParam());
   bool ran = false;
   const auto report = admesh_report(path, ran);
   if (!ran) GTEST_SKIP() << "admesh is not installed";
@@ -65,8 +67,8 @@ TEST_P(StlAdmesh, AFlippedFacetIsWhatAdmeshReverses) {
   EXPECT_EQ(report.at("Facets reversed"), 1);
 }
 
-INSTANTIATE_TEST_SUITE_P(Stl, StlAdmesh, ::testing::Values(io::MeshFormat::stl_binary, io::MeshFormat::stl_ascii),
-                         [](const auto& info) { return info.param == io::MeshFormat::stl_binary ? "binary" : "ascii"; });
+INSTANTIATE_TEST_SUITE_P(Stl, StlAdmesh, ::testing::Values(export_::MeshFormat::stl_binary, export_::MeshFormat::stl_ascii),
+                         [](const auto& info) { return info.param == export_::MeshFormat::stl_binary ? "binary" : "ascii"; });
 
 }  // namespace
 }  // namespace screwmesh::test

@@ -10,6 +10,8 @@
 
 #include "export_fixture.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
@@ -75,7 +77,7 @@ TEST_F(StlFacetNormals, BinaryNormalsAreTheFacetsOwn) {
     if (part.name == "torus") continue;  // not convex: the outward test above needs a convex solid
     SCOPED_TRACE(part.name);
     const auto path = dir / (part.name + ".stl");
-    io::write_mesh(std::span(&part, 1), path, io::MeshFormat::stl_binary);
+    export_::write_mesh(std::span(&part, 1), path, export_::MeshFormat::stl_binary);
     const auto facets = read_binary_stl(path);
     ASSERT_EQ(facets.size(), part.mesh.triangle_count());
     expect_own_outward_normals(facets, part.mesh);
@@ -87,7 +89,7 @@ TEST_F(StlFacetNormals, AsciiNormalsAreTheFacetsOwn) {
     if (part.name == "torus") continue;
     SCOPED_TRACE(part.name);
     const auto path = dir / (part.name + ".stl");
-    io::write_mesh(std::span(&part, 1), path, io::MeshFormat::stl_ascii);
+    export_::write_mesh(std::span(&part, 1), path, export_::MeshFormat::stl_ascii);
     const auto facets = read_ascii_stl(path);
     ASSERT_EQ(facets.size(), part.mesh.triangle_count());
     expect_own_outward_normals(facets, part.mesh);
@@ -96,9 +98,9 @@ TEST_F(StlFacetNormals, AsciiNormalsAreTheFacetsOwn) {
 
 TEST_F(StlFacetNormals, CubeFacetNormalsAreExactlyAxisAligned) {
   // On a cube, averaged vertex normals would point along body diagonals: (±1, ±1, ±1)/√3 mixes.
-  const geom::Part cube_part{"cube", cube(2.0, Vec3(0.25, 0.5, -0.75)), Vec3(0.5, 0.5, 0.5)};
+  const core::Part cube_part{"cube", cube(2.0, Vec3(0.25, 0.5, -0.75)), Vec3(0.5, 0.5, 0.5)};
   const auto path = dir / "cube.stl";
-  io::write_mesh(std::span(&cube_part, 1), path, io::MeshFormat::stl_binary);
+  export_::write_mesh(std::span(&cube_part, 1), path, export_::MeshFormat::stl_binary);
   for (const auto& f : read_binary_stl(path)) {
     EXPECT_EQ(f.normal.cwiseAbs().maxCoeff(), 1.0);
     EXPECT_EQ(f.normal.cwiseAbs().sum(), 1.0);

@@ -11,6 +11,8 @@
 #include "screwmesh/export/export_error.h"
 #include "screwmesh/export/remove_degenerate_triangles.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
@@ -22,8 +24,8 @@ TriangleMesh big_torus() { return torus(12.5, 3.1, Vec3(-40.3, 7.7, 2.9), 48, 24
 
 std::string refusal(const TriangleMesh& m) {
   try {
-    io::remove_degenerate_triangles(m, "torus");
-  } catch (const io::ExportError& e) {
+    export_::remove_degenerate_triangles(m, "torus");
+  } catch (const export_::ExportError& e) {
     return e.what();
   }
   return "accepted";
@@ -52,8 +54,8 @@ TEST(StoredBatches, RefusalNamesTheTriangleWhereverItFalls) {
 TEST(StoredBatches, ANonFiniteVertexNoTriangleUsesIsDroppedNotRefused) {
   TriangleMesh m = big_torus();
   m.vertices.push_back(Vec3(std::nan(""), 0, 0));
-  EXPECT_FALSE(io::has_nothing_to_remove(m, "torus"));
-  const TriangleMesh clean = io::remove_degenerate_triangles(m, "torus");
+  EXPECT_FALSE(export_::has_nothing_to_remove(m, "torus"));
+  const TriangleMesh clean = export_::remove_degenerate_triangles(m, "torus");
   EXPECT_EQ(clean.vertices.size(), m.vertices.size() - 1);
   EXPECT_EQ(clean.triangle_count(), m.triangle_count());
 }
@@ -61,8 +63,8 @@ TEST(StoredBatches, ANonFiniteVertexNoTriangleUsesIsDroppedNotRefused) {
 class StoredBatchesStl : public ScratchDir {};
 
 TEST_F(StoredBatchesStl, RecordsFollowTheTrianglesInOrderAcrossRunsAndParts) {
-  std::vector<geom::Part> parts = three_parts();
-  geom::Part& torus_part = parts[2];
+  std::vector<core::Part> parts = three_parts();
+  core::Part& torus_part = parts[2];
   torus_part.mesh = big_torus();
   const std::vector<std::array<std::uint32_t, 3>> kept = torus_part.mesh.triangles;
   const auto at = positions(kept.size());
@@ -73,7 +75,7 @@ TEST_F(StoredBatchesStl, RecordsFollowTheTrianglesInOrderAcrossRunsAndParts) {
   std::size_t expected = 0;
   for (const auto& part : parts) expected += part.mesh.triangle_count();
   expected -= at.size();
-  ASSERT_EQ(io::write_mesh(parts, path, io::MeshFormat::stl_binary), expected);
+  ASSERT_EQ(export_::write_mesh(parts, path, export_::MeshFormat::stl_binary), expected);
   const std::string bytes = slurp(path);
   ASSERT_EQ(bytes.size(), 84 + 50 * expected);
   std::size_t record = 0;

@@ -19,11 +19,13 @@
 #include "export_fixture.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::test {
 namespace {
 
-using io::MeshFormat;
+using export_::MeshFormat;
 
 // Every mesh of the file as assimp stores it (no JoinIdenticalVertices), one TriangleMesh each.
 std::vector<TriangleMesh> assimp_meshes_as_stored(const std::filesystem::path& path) {
@@ -73,10 +75,10 @@ class AsStored : public ScratchDir, public ::testing::WithParamInterface<MeshFor
 
 TEST_P(AsStored, EverySolidIsClosedAndTwoManifoldByTheFilesOwnIndices) {
   const auto parts = three_parts();
-  const auto path = dir / ("assembly" + std::string(io::extension(GetParam())));
-  io::write_mesh(parts, path, GetParam());
+  const auto path = dir / ("assembly" + std::string(export_::extension(GetParam())));
+  export_::write_mesh(parts, path, GetParam());
   const auto meshes = GetParam() == MeshFormat::obj ? obj_meshes_as_stored(path) : assimp_meshes_as_stored(path);
-  ASSERT_EQ(meshes.size(), io::keeps_parts(GetParam()) ? parts.size() : 1u);
+  ASSERT_EQ(meshes.size(), export_::keeps_parts(GetParam()) ? parts.size() : 1u);
   std::size_t triangles = 0;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     SCOPED_TRACE(i);
@@ -95,10 +97,10 @@ TEST_P(AsStored, EverySolidIsClosedAndTwoManifoldByTheFilesOwnIndices) {
 
 TEST_P(AsStored, AFileWithAHoleIsFoundOpen) {
   // The judgement can fail: a cube without one triangle is open as stored in every format.
-  geom::Part part{"cube-1", cube(2.0, Vec3(0.3, 0.1, 0.2)), Vec3(0.5, 0.5, 0.5)};
+  core::Part part{"cube-1", cube(2.0, Vec3(0.3, 0.1, 0.2)), Vec3(0.5, 0.5, 0.5)};
   part.mesh.triangles.pop_back();
-  const auto path = dir / ("open" + std::string(io::extension(GetParam())));
-  io::write_mesh(std::span(&part, 1), path, GetParam());
+  const auto path = dir / ("open" + std::string(export_::extension(GetParam())));
+  export_::write_mesh(std::span(&part, 1), path, GetParam());
   const auto meshes = GetParam() == MeshFormat::obj ? obj_meshes_as_stored(path) : assimp_meshes_as_stored(path);
   ASSERT_EQ(meshes.size(), 1u);
   EXPECT_FALSE(closed_and_oriented(meshes[0]));
@@ -107,7 +109,7 @@ TEST_P(AsStored, AFileWithAHoleIsFoundOpen) {
 INSTANTIATE_TEST_SUITE_P(SharedVertices, AsStored,
                          ::testing::Values(MeshFormat::obj, MeshFormat::ply, MeshFormat::glb, MeshFormat::threemf),
                          [](const auto& info) {
-                           const std::string n(io::format_name(info.param));
+                           const std::string n(export_::format_name(info.param));
                            return n == "3mf" ? std::string("threemf") : n;
                          });
 
@@ -116,7 +118,7 @@ class WhatUsersSee : public ScratchDir {};
 TEST_F(WhatUsersSee, GlbTurnsZUpToYUpOnItsRootAndListsNoExtension) {
   const auto parts = three_parts();
   const auto path = dir / "assembly.glb";
-  io::write_mesh(parts, path, MeshFormat::glb);
+  export_::write_mesh(parts, path, MeshFormat::glb);
   const std::string bytes = slurp(path);
   std::uint32_t json_length = 0;
   std::memcpy(&json_length, bytes.data() + 12, 4);
@@ -141,7 +143,7 @@ TEST_F(WhatUsersSee, GlbTurnsZUpToYUpOnItsRootAndListsNoExtension) {
   const aiVector3D up = m * aiVector3D(0, 0, 1);
   EXPECT_NEAR(up.y, 1.0, 1e-6);
   EXPECT_NEAR(up.z, 0.0, 1e-6);
-  const auto back = io::import_parts(path);
+  const auto back = export_::import_parts(path);
   ASSERT_EQ(back.size(), parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i)
     EXPECT_LT(box_distance(bounding_box(back[i].mesh), bounding_box(parts[i].mesh)), 1e-6) << parts[i].name;
@@ -150,7 +152,7 @@ TEST_F(WhatUsersSee, GlbTurnsZUpToYUpOnItsRootAndListsNoExtension) {
 TEST_F(WhatUsersSee, PlyCarriesThePartColourPerVertex) {
   const auto parts = three_parts();
   const auto path = dir / "torus.ply";
-  io::write_mesh(std::span(&parts[2], 1), path, MeshFormat::ply);
+  export_::write_mesh(std::span(&parts[2], 1), path, MeshFormat::ply);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path.string(), 0);
   ASSERT_NE(scene, nullptr);
@@ -164,8 +166,8 @@ TEST_F(WhatUsersSee, PlyCarriesThePartColourPerVertex) {
 
 TEST_F(WhatUsersSee, AsciiStlNamesItsSolidAfterThePartOrTheAssembly) {
   const auto parts = three_parts();
-  io::write_mesh(std::span(&parts[1], 1), dir / "one.stl", MeshFormat::stl_ascii);
-  io::write_mesh(parts, dir / "assembly.stl", MeshFormat::stl_ascii);
+  export_::write_mesh(std::span(&parts[1], 1), dir / "one.stl", MeshFormat::stl_ascii);
+  export_::write_mesh(parts, dir / "assembly.stl", MeshFormat::stl_ascii);
   const std::string one = slurp(dir / "one.stl"), all = slurp(dir / "assembly.stl");
   EXPECT_TRUE(one.starts_with("solid icosphere\n"));
   EXPECT_TRUE(one.ends_with("endsolid icosphere\n"));

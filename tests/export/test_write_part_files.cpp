@@ -13,19 +13,19 @@ namespace {
 class PartFiles : public ScratchDir {};
 
 TEST_F(PartFiles, FileNamesAreSafeAndAsciiStlIsSetApart) {
-  EXPECT_EQ(io::file_name("link-1", io::MeshFormat::stl_binary), "link-1.stl");
-  EXPECT_EQ(io::file_name("link-1", io::MeshFormat::stl_ascii), "link-1-ascii.stl");
-  EXPECT_EQ(io::file_name("a/b c", io::MeshFormat::threemf), "a_b_c.3mf");
-  EXPECT_EQ(io::file_name("../x", io::MeshFormat::obj), ".._x.obj");
+  EXPECT_EQ(export_::file_name("link-1", export_::MeshFormat::stl_binary), "link-1.stl");
+  EXPECT_EQ(export_::file_name("link-1", export_::MeshFormat::stl_ascii), "link-1-ascii.stl");
+  EXPECT_EQ(export_::file_name("a/b c", export_::MeshFormat::threemf), "a_b_c.3mf");
+  EXPECT_EQ(export_::file_name("../x", export_::MeshFormat::obj), ".._x.obj");
 }
 
 TEST_F(PartFiles, EveryPartAndTheAssemblyInEveryFormatAfterOneCommit) {
   const auto parts = three_parts();
-  io::AtomicOutput out;
-  const auto written = io::write_part_files(parts, dir, io::all_formats(), "assembly", out);
+  export_::AtomicOutput out;
+  const auto written = export_::write_part_files(parts, dir, export_::all_formats(), "assembly", out);
   EXPECT_TRUE(listing().empty() || listing().front().starts_with("."));  // only temporaries so far
   out.commit();
-  ASSERT_EQ(written.size(), io::all_formats().size() * (parts.size() + 1));
+  ASSERT_EQ(written.size(), export_::all_formats().size() * (parts.size() + 1));
   std::size_t total = 0;
   for (const auto& p : parts) total += p.mesh.triangle_count();
   for (const auto& w : written) {
@@ -35,7 +35,7 @@ TEST_F(PartFiles, EveryPartAndTheAssemblyInEveryFormatAfterOneCommit) {
                              : std::find_if(parts.begin(), parts.end(), [&](auto& p) { return p.name == w.part; })
                                    ->mesh.triangle_count();
     EXPECT_EQ(w.triangles, expected);
-    EXPECT_EQ(io::import_mesh(w.path).triangle_count(), expected);
+    EXPECT_EQ(export_::import_mesh(w.path).triangle_count(), expected);
   }
   // 4 files × 6 formats, plus the .mtl of each OBJ; no temporary left.
   EXPECT_EQ(listing().size(), written.size() + parts.size() + 1);
@@ -47,8 +47,8 @@ TEST_F(PartFiles, ClashingFileNamesAreRefusedAndNothingIsWritten) {
   parts[1].name = "cube 1";  // file name cube_1.stl …
   parts[0].name = "cube_1";  // … clashes with this one
   {
-    io::AtomicOutput out;
-    EXPECT_THROW(io::write_part_files(parts, dir, io::all_formats(), "", out), io::ExportError);
+    export_::AtomicOutput out;
+    EXPECT_THROW(export_::write_part_files(parts, dir, export_::all_formats(), "", out), export_::ExportError);
   }
   EXPECT_TRUE(listing().empty());
 }

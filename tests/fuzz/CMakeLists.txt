@@ -22,7 +22,7 @@ get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(fuzz_exe ${CMAKE_BINARY_DIR}/bin/fuzz_json_inputs)
 add_custom_command(OUTPUT ${fuzz_exe}
   COMMAND ${SCREWMESH_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-          -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/geom/include -I${PROJECT_SOURCE_DIR}/cli
+          -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/core/include -I${PROJECT_SOURCE_DIR}/geom/include -I${PROJECT_SOURCE_DIR}/cli
           -I${eigen_include} ${fuzz_sources} ${geom_sources} -o ${fuzz_exe}
   DEPENDS ${fuzz_sources} ${geom_sources}
   COMMENT "Building the libFuzzer target with clang++"
@@ -45,7 +45,7 @@ set(mesh_fuzz_exe ${CMAKE_BINARY_DIR}/bin/fuzz_mesh_readers)
 add_custom_command(OUTPUT ${mesh_fuzz_exe}
   COMMAND ${SCREWMESH_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
           -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/export -I${PROJECT_SOURCE_DIR}/export/include
-          -I${PROJECT_SOURCE_DIR}/geom/include -I${eigen_include}
+          -I${PROJECT_SOURCE_DIR}/core/include -I${PROJECT_SOURCE_DIR}/geom/include -I${eigen_include}
           ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mesh_readers.cpp ${mesh_reader_sources} -lzip -o ${mesh_fuzz_exe}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mesh_readers.cpp ${mesh_reader_sources}
   COMMENT "Building the mesh readers' libFuzzer target with clang++"

@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
     reader(screwmesh::cli::parse_json(text, "<fuzz>"));
-  } catch (const screwmesh::geom::InputError&) {
+  } catch (const screwmesh::core::InputError&) {
   }
   return 0;
 }

@@ -26,8 +26,8 @@ const char* extension_for(std::uint8_t selector) {
 
 // Smaller than the documented limits, so that a run stays within libFuzzer's memory limit and
 // the limits themselves are reached by small inputs.
-screwmesh::io::ReadLimits fuzz_limits() {
-  screwmesh::io::ReadLimits l;
+screwmesh::export_::ReadLimits fuzz_limits() {
+  screwmesh::export_::ReadLimits l;
   l.file_bytes = 1 << 20;
   l.inflated_bytes = 8 << 20;
   l.triangles = 1 << 18;
@@ -45,13 +45,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (ext == ".obj") {
     if (const auto nul = bytes.find('\0'); nul != std::string_view::npos) mtl = bytes.substr(nul + 1), bytes = bytes.substr(0, nul);
   }
-  const screwmesh::io::ReadBeside beside = [&](const std::string&) -> std::optional<std::string> {
+  const screwmesh::export_::ReadBeside beside = [&](const std::string&) -> std::optional<std::string> {
     if (mtl.empty()) return std::nullopt;
     return std::string(mtl);
   };
   try {
-    (void)screwmesh::io::read_mesh_bytes(bytes, ext, "fuzz", "<fuzz>", fuzz_limits(), beside);
-  } catch (const screwmesh::geom::InputError&) {
+    (void)screwmesh::export_::read_mesh_bytes(bytes, ext, "fuzz", "<fuzz>", fuzz_limits(), beside);
+  } catch (const screwmesh::core::InputError&) {
   }
   return 0;
 }

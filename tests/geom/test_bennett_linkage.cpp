@@ -10,10 +10,11 @@
 #include "screwmesh/geom/bennett_tetrahedron.h"
 #include "screwmesh/geom/common_normal.h"
 #include "screwmesh/geom/finite_screw.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 
 namespace screwmesh::geom {
+using screwmesh::core::InputError;
 namespace {
 
 // A random valid linkage: b from Bennett's condition, b/a within [0.05, 20].
@@ -108,7 +109,7 @@ TEST(BennettLinkage, RefusesWhatIsNotABennettLinkage) {
   try {
     BennettLinkage::from_parameters(a, alpha, 2 * b, beta, RigidTransform::identity(), 1e-9, "bennett.b");
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, "bennett.b");
     EXPECT_NE(std::string(e.what()).find("Bennett's condition"), std::string::npos);
   }

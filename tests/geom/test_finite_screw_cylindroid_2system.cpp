@@ -8,9 +8,10 @@
 #include "random_geometry.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/geom/generator_combination.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::geom {
+using screwmesh::core::InputError;
 namespace {
 
 const double kSin60 = std::sqrt(3.0) / 2.0;

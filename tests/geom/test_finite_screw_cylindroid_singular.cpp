@@ -4,9 +4,10 @@
 
 #include "random_geometry.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::geom {
+using screwmesh::core::InputError;
 namespace {
 
 double twist_residual(const FiniteScrewCylindroid& f, double alpha) {
@@ -18,7 +19,7 @@ double twist_residual(const FiniteScrewCylindroid& f, double alpha) {
 std::string refused_field(const Vec3& g1, const Vec3& v1, const Vec3& g2, const Vec3& v2) {
   try {
     FiniteScrewCylindroid(g1, v1, g2, v2, "line_displacement");
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.field_path;
   }
   return "";
@@ -36,7 +37,7 @@ TEST(FiniteScrewCylindroidSingular, ParallelLinesAreRefused) {
   EXPECT_EQ(refused_field(g, {1, 0, 0}, g2, {0, 5, -1}), "line_displacement.g2");
   try {
     FiniteScrewCylindroid(g, {1, 0, 0}, g, {0, 5, -1});
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("parallel"), std::string::npos) << e.what();
   }
 }

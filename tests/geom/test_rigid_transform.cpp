@@ -3,9 +3,10 @@
 
 #include "random_geometry.h"
 #include "screwmesh/geom/finite_screw.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::geom {
+using screwmesh::core::InputError;
 namespace {
 
 double dv_distance(const DualVector& a, const DualVector& b) { return (a.re - b.re).norm() + (a.du - b.du).norm(); }
@@ -53,7 +54,7 @@ TEST(RigidTransform, CheckedMatrixNamesTheField) {
   EXPECT_THROW(RigidTransform::from_matrix_checked(m, "pose"), InputError);
   try {
     RigidTransform::from_matrix_checked(m, "pose");
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("pose"), std::string::npos) << e.what();
   }
   m(0, 1) = 1e-9;  // within the tolerance: accepted and projected onto a rotation

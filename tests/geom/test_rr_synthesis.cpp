@@ -3,7 +3,7 @@
 // cross-check, and the refusals of degenerate tasks.
 #include <gtest/gtest.h>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/rr_synthesis.h"
 
 namespace screwmesh::geom {
@@ -147,7 +147,7 @@ TEST(RRSynthesis, AnglesReachEachPositionThroughTheDyad) {
 std::string refusal(const std::function<void()>& f) {
   try {
     f();
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "(accepted)";

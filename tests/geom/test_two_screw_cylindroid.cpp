@@ -6,11 +6,12 @@
 
 #include "random_geometry.h"
 #include "screwmesh/geom/finite_screw.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/principal_screws.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 
 namespace screwmesh::geom {
+using screwmesh::core::InputError;
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
@@ -244,7 +245,7 @@ TEST(TwoScrewCylindroid, ParallelAxesAreRefused) {
     try {
       TwoScrewCylindroid::from_screws(screw({0, 0, 0}, z, 0.5), screw({1, 0, 0}, dir, 0.2));
       FAIL() << "parallel axes accepted";
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_EQ(e.field_path, "screws[1]");
       EXPECT_NE(std::string(e.what()).find("parallel"), std::string::npos) << e.what();
     }
@@ -253,7 +254,7 @@ TEST(TwoScrewCylindroid, ParallelAxesAreRefused) {
   try {
     TwoScrewCylindroid::from_screws(screw({0, 0, 0}, z, 0.5), screw({0, 0, 3}, -z, 0.2));
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("coaxial"), std::string::npos) << e.what();
   }
 }
@@ -264,7 +265,7 @@ TEST(TwoScrewCylindroid, IdenticalScrewsAreRefused) {
     try {
       TwoScrewCylindroid::from_screws(s, t, "in");
       FAIL();
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_EQ(e.field_path, "in[1]");
       EXPECT_NE(std::string(e.what()).find("same screw"), std::string::npos) << e.what();
     }

@@ -3,11 +3,12 @@
 
 #include "bennett_fixture.h"
 #include "random_geometry.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/bennett_link_parts.h"
 #include "screwmesh/mesh/link_collisions.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/transform_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -123,7 +124,7 @@ TEST(BennettLinkParts, RandomAxesGiveValidParts) {
     BennettLinkParts parts;
     try {
       parts = bennett_link_parts(axes, o);
-    } catch (const geom::InputError&) {
+    } catch (const core::InputError&) {
       continue;  // consecutive axes too close for bosses at this size
     }
     for (int i = 0; i < 4; ++i) ASSERT_TRUE(check_mesh(parts.links[i]).valid) << built << " link " << i;
@@ -139,15 +140,15 @@ TEST(BennettLinkParts, RefusesParallelOrMeetingAxesAndTightHoles) {
   try {
     bennett_link_parts(axes);
     FAIL();
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, "joint_axes[0]");
   }
   axes[1] = geom::Line::from_point_direction(Vec3(5, 0, 0), Vec3::UnitY());  // meets axis 0
-  EXPECT_THROW(bennett_link_parts(axes), geom::InputError);
+  EXPECT_THROW(bennett_link_parts(axes), core::InputError);
   const auto linkage = test::DhBennett::from(60, 0.9, 40);
   LinkPartOptions o;
   o.clearance = 4.0;
-  EXPECT_THROW(bennett_link_parts(linkage.axes(1.0), o), geom::InputError);
+  EXPECT_THROW(bennett_link_parts(linkage.axes(1.0), o), core::InputError);
 }
 
 }  // namespace

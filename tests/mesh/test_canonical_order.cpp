@@ -9,17 +9,18 @@
 #include "screwmesh/mesh/canonical_order.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/sphere_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
 
 // mesh with its vertices renumbered, its triangles shuffled and each turned by a random step.
-geom::TriangleMesh renumbered(const geom::TriangleMesh& mesh, unsigned seed) {
+core::TriangleMesh renumbered(const core::TriangleMesh& mesh, unsigned seed) {
   std::mt19937 rng(seed);
   std::vector<std::uint32_t> to(mesh.vertices.size());
   std::iota(to.begin(), to.end(), 0u);
   std::shuffle(to.begin(), to.end(), rng);
-  geom::TriangleMesh out;
+  core::TriangleMesh out;
   out.vertices.resize(mesh.vertices.size());
   for (std::size_t v = 0; v < to.size(); ++v) out.vertices[to[v]] = mesh.vertices[v];
   for (const auto& t : mesh.triangles) {
@@ -32,8 +33,8 @@ geom::TriangleMesh renumbered(const geom::TriangleMesh& mesh, unsigned seed) {
 }
 
 TEST(CanonicalOrder, RenumberedCopiesOfOneSurfaceComeOutIdentical) {
-  const geom::TriangleMesh sphere = sphere_mesh(geom::Vec3(1, 2, 3), 4.0, 16);
-  const geom::TriangleMesh a = canonical_order(renumbered(sphere, 1)), b = canonical_order(renumbered(sphere, 2));
+  const core::TriangleMesh sphere = sphere_mesh(geom::Vec3(1, 2, 3), 4.0, 16);
+  const core::TriangleMesh a = canonical_order(renumbered(sphere, 1)), b = canonical_order(renumbered(sphere, 2));
   EXPECT_EQ(a.vertices, b.vertices);
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_NE(renumbered(sphere, 1).triangles, renumbered(sphere, 2).triangles);  // the inputs did differ

@@ -5,12 +5,13 @@
 #include <numbers>
 
 #include "random_geometry.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/conoid_slab.h"
 #include "screwmesh/mesh/conoid_solid.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/ruled_surface_wrap.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -38,7 +39,7 @@ RuledSurface sticher_cylindroid(double d, double h, double beta, double a0, doub
 }
 const geom::Line y_axis{Vec3::UnitY(), Vec3::Zero()};
 
-void expect_valid(const geom::TriangleMesh& m, const std::string& what) {
+void expect_valid(const core::TriangleMesh& m, const std::string& what) {
   const MeshValidity v = check_mesh(m);
   EXPECT_TRUE(v.valid) << what << ": closed " << v.closed << " manifold " << v.manifold << " outward "
                        << v.outward << " self-intersecting " << v.self_intersecting << " degenerate "
@@ -100,7 +101,7 @@ TEST(ConoidSolid, Example1IsOneValidSolidAroundTheNodalSegment) {
   SolidOptions o;
   o.thickness = 0.2;
   o.chordal_error = 0.01;
-  const geom::TriangleMesh m = conoid_solid(s, c.nodal_line(), o);
+  const core::TriangleMesh m = conoid_solid(s, c.nodal_line(), o);
   const MeshValidity v = check_mesh(m);
   expect_valid(m, "example 1");
   EXPECT_EQ(v.components, 1u);
@@ -124,7 +125,7 @@ TEST(ConoidSolid, RandomCylindroidsAreAllValid) {
     SolidOptions o;
     o.thickness = w;
     o.chordal_error = 0.01 * T;
-    const geom::TriangleMesh m = conoid_solid(s, cylindroid_nodal_line(frame), o);
+    const core::TriangleMesh m = conoid_solid(s, cylindroid_nodal_line(frame), o);
     const MeshValidity v = check_mesh(m);
     EXPECT_TRUE(v.valid) << "trial " << trial << ": closed " << v.closed << " manifold " << v.manifold
                          << " outward " << v.outward << " self-intersecting " << v.self_intersecting;
@@ -138,25 +139,25 @@ TEST(ConoidSolid, RefusesBadOptionsAndNonConoids) {
   const RuledSurface s = cylindroid_surface({}, 1.0, 0.0, 1.0, -3.0, 3.0);
   SolidOptions o;
   o.thickness = 0.0;
-  EXPECT_THROW(conoid_solid(s, cylindroid_nodal_line({}), o), geom::InputError);
+  EXPECT_THROW(conoid_solid(s, cylindroid_nodal_line({}), o), core::InputError);
   o.thickness = 0.2;
   o.hub_radius = -1.0;
-  EXPECT_THROW(conoid_solid(s, cylindroid_nodal_line({}), o), geom::InputError);
+  EXPECT_THROW(conoid_solid(s, cylindroid_nodal_line({}), o), core::InputError);
   o.hub_radius = 0.0;
   // The X axis is not the nodal line; a range of more than a half turn covers itself.
-  EXPECT_THROW(conoid_solid(s, geom::Line{Vec3::UnitX(), Vec3::Zero()}, o), geom::InputError);
+  EXPECT_THROW(conoid_solid(s, geom::Line{Vec3::UnitX(), Vec3::Zero()}, o), core::InputError);
   EXPECT_THROW(conoid_solid(cylindroid_surface({}, 1.0, 0.0, 3.5, -3.0, 3.0), cylindroid_nodal_line({}), o),
-               geom::InputError);
+               core::InputError);
 }
 
 TEST(RuledSurfaceWrap, ClosedValidSolidAroundACylindroid) {
   // The fallback for any ruled surface, valid by CGAL's guarantee; coarse to stay fast.
   const RuledSurface s = cylindroid_surface({}, 1.0, -pi / 2, pi / 2, -3.0, 3.0);
-  const geom::TriangleMesh m = ruled_surface_wrap(s, 0.6, 0.05, 0.6);
+  const core::TriangleMesh m = ruled_surface_wrap(s, 0.6, 0.05, 0.6);
   const MeshValidity v = check_mesh(m);
   expect_valid(m, "wrap");
   EXPECT_EQ(v.components, 1u);
-  EXPECT_THROW(ruled_surface_wrap(s, 0.6, 0.05, 0.0), geom::InputError);
+  EXPECT_THROW(ruled_surface_wrap(s, 0.6, 0.05, 0.0), core::InputError);
 }
 
 }  // namespace

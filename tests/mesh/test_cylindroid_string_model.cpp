@@ -5,10 +5,11 @@
 #include <numbers>
 
 #include "random_geometry.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/conoid_string_model.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -22,7 +23,7 @@ TEST(CylindroidStringModel, WholeSurfaceIsOneValidSolidLighterThanItsRods) {
   o.generators = 16;
   o.rod_radius = 0.1;
   o.chordal_error = 0.005;
-  const geom::TriangleMesh m = conoid_string_model(s, cylindroid_nodal_line({}), o);
+  const core::TriangleMesh m = conoid_string_model(s, cylindroid_nodal_line({}), o);
   const MeshValidity v = check_mesh(m);
   EXPECT_TRUE(v.valid) << v.closed << v.manifold << v.outward << v.self_intersecting;
   EXPECT_EQ(v.components, 1u);
@@ -55,13 +56,13 @@ TEST(CylindroidStringModel, RandomCylindroidsAreValid) {
 
 TEST(CylindroidStringModel, RefusesRodsThatMissTheNodalRodAndEqualRadii) {
   const RuledSurface off = cylindroid_surface({}, 1.0, 0.0, 1.0, 0.5, 3.0);
-  EXPECT_THROW(conoid_string_model(off, cylindroid_nodal_line({}), {}), geom::InputError);
+  EXPECT_THROW(conoid_string_model(off, cylindroid_nodal_line({}), {}), core::InputError);
   const RuledSurface s = cylindroid_surface({}, 1.0, 0.0, 1.0, -3.0, 3.0);
   StringModelOptions o;
   o.nodal_radius = o.rod_radius;
-  EXPECT_THROW(conoid_string_model(s, cylindroid_nodal_line({}), o), geom::InputError);
+  EXPECT_THROW(conoid_string_model(s, cylindroid_nodal_line({}), o), core::InputError);
   // A line that is not the nodal line.
-  EXPECT_THROW(conoid_string_model(s, geom::Line{geom::Vec3::UnitX(), geom::Vec3::Zero()}, {}), geom::InputError);
+  EXPECT_THROW(conoid_string_model(s, geom::Line{geom::Vec3::UnitX(), geom::Vec3::Zero()}, {}), core::InputError);
 }
 
 }  // namespace

@@ -6,9 +6,10 @@
 #include <numbers>
 
 #include "random_geometry.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -33,7 +34,7 @@ TEST(CylindroidSurface, VerticesLieOnTheExactConoidInAnyFrame) {
     const double th0 = rnd.uniform(-pi, pi), th1 = th0 + rnd.uniform(0.1, pi);
     const geom::RigidTransform frame = rnd.transform(50.0);
     const RuledSurface s = cylindroid_surface(frame, A, th0, th1, -T, rnd.uniform(-0.5 * T, T));
-    const geom::TriangleMesh m = ruled_surface_mesh(s, 1e-3 * T);
+    const core::TriangleMesh m = ruled_surface_mesh(s, 1e-3 * T);
     ASSERT_GT(m.triangle_count(), 100u);
     const geom::RigidTransform to_principal = frame.inverse();
     const double scale = std::max(A, T) + frame.translation.norm();
@@ -44,7 +45,7 @@ TEST(CylindroidSurface, VerticesLieOnTheExactConoidInAnyFrame) {
 
 // Largest distance from the centroid and edge midpoints of every triangle to the exact surface,
 // measured against the conoid in its principal frame.
-double max_chordal_deviation(const geom::TriangleMesh& m, double A) {
+double max_chordal_deviation(const core::TriangleMesh& m, double A) {
   double worst = 0.0;
   for (const auto& t : m.triangles) {
     const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
@@ -59,7 +60,7 @@ TEST(CylindroidSurface, TrianglesStayWithinTheChordalError) {
     // Example 1's size: A = (Y2 − Y1)/2 = 2.3134, t ∈ [−6, 6], the whole surface.
     const double A = 0.5 * (1.303544258403959 + 3.324270200567649);
     const RuledSurface s = cylindroid_surface({}, A, -pi / 2, pi / 2, -6.0, 6.0);
-    const geom::TriangleMesh m = ruled_surface_mesh(s, eps);
+    const core::TriangleMesh m = ruled_surface_mesh(s, eps);
     const double dev = max_chordal_deviation(m, A);
     EXPECT_LE(dev, eps) << eps;
     EXPECT_GE(dev, 0.1 * eps) << "sampling far finer than asked";
@@ -79,7 +80,7 @@ TEST(RuledSurface, HyperboloidVerticesOnTheQuadricAndWithinTheChordalError) {
   s.u1 = 2.0 * pi;
   s.t0 = -4.0;
   s.t1 = 4.0;
-  const geom::TriangleMesh m = ruled_surface_mesh(s, 0.02);
+  const core::TriangleMesh m = ruled_surface_mesh(s, 0.02);
   auto residual = [&](const Vec3& p) {
     return (p.x() * p.x() + p.y() * p.y()) / (a * a) - p.z() * p.z() / (c * c) - 1.0;
   };
@@ -134,11 +135,11 @@ TEST(RuledSurfaceSampling, RefinesWhereGeneratorsTurnFast) {
 
 TEST(RuledSurfaceSampling, RefusesBadInput) {
   const RuledSurface s = cylindroid_surface({}, 1.0, 0.0, 1.0, -1.0, 1.0);
-  EXPECT_THROW(sample_ruled_surface(s, 0.0), geom::InputError);
-  EXPECT_THROW(sample_ruled_surface(s, std::nan("")), geom::InputError);
-  EXPECT_THROW(cylindroid_surface({}, -1.0, 0.0, 1.0, -1.0, 1.0), geom::InputError);
-  EXPECT_THROW(cylindroid_surface({}, 1.0, 1.0, 1.0, -1.0, 1.0), geom::InputError);
-  EXPECT_THROW(cylindroid_surface({}, 1.0, 0.0, 1.0, 1.0, std::nan("")), geom::InputError);
+  EXPECT_THROW(sample_ruled_surface(s, 0.0), core::InputError);
+  EXPECT_THROW(sample_ruled_surface(s, std::nan("")), core::InputError);
+  EXPECT_THROW(cylindroid_surface({}, -1.0, 0.0, 1.0, -1.0, 1.0), core::InputError);
+  EXPECT_THROW(cylindroid_surface({}, 1.0, 1.0, 1.0, -1.0, 1.0), core::InputError);
+  EXPECT_THROW(cylindroid_surface({}, 1.0, 0.0, 1.0, 1.0, std::nan("")), core::InputError);
 }
 
 }  // namespace

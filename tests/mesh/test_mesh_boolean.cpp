@@ -8,6 +8,7 @@
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/rod_mesh.h"
 #include "screwmesh/mesh/sphere_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -40,7 +41,7 @@ TEST(MeshUnion, RandomRodStarsAreValid) {
   test::RandomGeometry rnd(21);
   for (int i = 0; i < 10; ++i) {
     const Vec3 c = rnd.vec(20);
-    std::vector<geom::TriangleMesh> parts{sphere_mesh(c, 3.0, 24)};
+    std::vector<core::TriangleMesh> parts{sphere_mesh(c, 3.0, 24)};
     double sum = 0;
     for (int k = 0; k < 4; ++k) {
       parts.push_back(rod_mesh(c, c + rnd.unit() * rnd.uniform(10, 30), rnd.uniform(0.8, 2.0), 16, rnd.uniform(0, 6)));

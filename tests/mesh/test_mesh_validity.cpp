@@ -4,6 +4,7 @@
 #include "mesh_fixtures.h"
 #include "random_geometry.h"
 #include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -27,7 +28,7 @@ TEST(MeshValidity, RandomlyPlacedBoxesAreValidWithAnalyticVolume) {
   test::RandomGeometry rnd(5);
   for (int i = 0; i < 20; ++i) {
     const Vec3 size(rnd.uniform(0.1, 50), rnd.uniform(0.1, 50), rnd.uniform(0.1, 50));
-    geom::TriangleMesh m = box_at(rnd.vec(100), size);
+    core::TriangleMesh m = box_at(rnd.vec(100), size);
     const auto R = rnd.rotation();
     for (auto& v : m.vertices) v = R * v;
     const MeshValidity r = check_mesh(m);
@@ -47,7 +48,7 @@ TEST(MeshValidity, InvertedCubeIsNotOutward) {
 }
 
 TEST(MeshValidity, OpenBoxIsNotClosed) {
-  geom::TriangleMesh m = box_at(Vec3::Zero(), Vec3::Ones());
+  core::TriangleMesh m = box_at(Vec3::Zero(), Vec3::Ones());
   m.triangles.erase(m.triangles.begin() + 2, m.triangles.begin() + 4);  // the +z lid
   const MeshValidity r = check_mesh(m);
   EXPECT_FALSE(r.closed);
@@ -72,7 +73,7 @@ TEST(MeshValidity, CubesSharingAnEdgeAreNotManifold) {
 }
 
 TEST(MeshValidity, TetrahedraSharingAVertexAreNotManifoldAtIt) {
-  geom::TriangleMesh b = test::unit_tetrahedron();
+  core::TriangleMesh b = test::unit_tetrahedron();
   for (auto& v : b.vertices) v = -v;  // point reflection, so the orientation flips
   b = test::inverted(b);
   const auto m = test::welded(test::appended(test::unit_tetrahedron(), b));
@@ -115,7 +116,7 @@ TEST(MeshValidity, CavityMustBeInvertedToBoundAVolume) {
 }
 
 TEST(MeshValidity, DegenerateTriangleAlone) {
-  geom::TriangleMesh m;
+  core::TriangleMesh m;
   m.vertices = {Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(2, 2, 2)};
   m.triangles = {{0, 1, 2}};
   const MeshValidity r = check_mesh(m);
@@ -128,7 +129,7 @@ TEST(MeshValidity, DegenerateTriangleAlone) {
 TEST(MeshValidity, ClosedMeshWithOneDegenerateFace) {
   // Split the cube edge 0–2 at its midpoint m on the -x side only and close the seam with the
   // zero-area triangle (0, 2, m): closed, manifold and oriented, yet degenerate.
-  geom::TriangleMesh c = box_at(Vec3::Zero(), Vec3::Ones());
+  core::TriangleMesh c = box_at(Vec3::Zero(), Vec3::Ones());
   const std::uint32_t mid = 8;
   c.vertices.push_back(Vec3(0, 0.5, 0));
   // (0, 6, 2) is the -x face on edge 0–2: replace it by (0, 6, m) and (m, 6, 2).
@@ -145,7 +146,7 @@ TEST(MeshValidity, ClosedMeshWithOneDegenerateFace) {
 }
 
 TEST(MeshValidity, RepeatedIndexIsDegenerate) {
-  geom::TriangleMesh m = test::unit_tetrahedron();
+  core::TriangleMesh m = test::unit_tetrahedron();
   m.triangles.push_back({1, 1, 2});
   const MeshValidity r = check_mesh(m);
   EXPECT_EQ(r.degenerate_faces, 1u);
@@ -161,7 +162,7 @@ TEST(MeshValidity, TorusHasGenusOne) {
 }
 
 TEST(MeshValidity, MisorientedFaceIsReported) {
-  geom::TriangleMesh m = box_at(Vec3::Zero(), Vec3::Ones());
+  core::TriangleMesh m = box_at(Vec3::Zero(), Vec3::Ones());
   std::swap(m.triangles[0][1], m.triangles[0][2]);
   const MeshValidity r = check_mesh(m);
   EXPECT_EQ(r.misoriented_edges, 3u);
@@ -171,7 +172,7 @@ TEST(MeshValidity, MisorientedFaceIsReported) {
 }
 
 TEST(MeshValidity, UnweldedCubeIsOpen) {
-  geom::TriangleMesh soup;
+  core::TriangleMesh soup;
   const auto c = box_at(Vec3::Zero(), Vec3::Ones());
   for (const auto& t : c.triangles) {
     const auto b = static_cast<std::uint32_t>(soup.vertices.size());
@@ -186,15 +187,15 @@ TEST(MeshValidity, UnweldedCubeIsOpen) {
 }
 
 TEST(MeshValidity, BadIndexAndNaNAreInvalid) {
-  geom::TriangleMesh m = test::unit_tetrahedron();
+  core::TriangleMesh m = test::unit_tetrahedron();
   m.triangles.push_back({0, 1, 9});
   EXPECT_EQ(check_mesh(m).bad_indices, 1u);
   EXPECT_FALSE(check_mesh(m).valid);
-  geom::TriangleMesh n = test::unit_tetrahedron();
+  core::TriangleMesh n = test::unit_tetrahedron();
   n.vertices[2].y() = std::nan("");
   EXPECT_EQ(check_mesh(n).non_finite_vertices, 1u);
   EXPECT_FALSE(check_mesh(n).valid);
-  EXPECT_FALSE(check_mesh(geom::TriangleMesh{}).valid);
+  EXPECT_FALSE(check_mesh(core::TriangleMesh{}).valid);
 }
 
 }  // namespace

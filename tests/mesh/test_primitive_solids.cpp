@@ -12,6 +12,7 @@
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/rod_mesh.h"
 #include "screwmesh/mesh/sphere_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -39,7 +40,7 @@ TEST(RodMesh, RandomRodsAreValidWithPrismAndCylinderVolumes) {
     const Vec3 a = rnd.vec(100), b = a + rnd.unit() * rnd.uniform(0.5, 80);
     const double r = rnd.uniform(0.2, 10), e = r * rnd.uniform(1e-4, 0.05);
     const int n = circle_segments(r, e);
-    const geom::TriangleMesh rod = rod_mesh(a, b, r, n, rnd.uniform(0, 6));
+    const core::TriangleMesh rod = rod_mesh(a, b, r, n, rnd.uniform(0, 6));
     const MeshValidity v = check_mesh(rod);
     ASSERT_TRUE(v.valid) << i;
     const double L = (b - a).norm(), side = 2 * M_PI * r / n;
@@ -66,7 +67,7 @@ TEST(RodMesh, RefusesDegenerateInput) {
 
 // The distance from the centre to the plane of each facet: the sphere shrunk by the chordal error
 // must lie inside every facet plane.
-double min_facet_plane_distance(const geom::TriangleMesh& m, const Vec3& c) {
+double min_facet_plane_distance(const core::TriangleMesh& m, const Vec3& c) {
   double d = INFINITY;
   for (const auto& t : m.triangles) {
     const Vec3 n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).normalized();
@@ -81,7 +82,7 @@ TEST(SphereMesh, RandomSpheresAreValidWithinTheChordalError) {
     const Vec3 c = rnd.vec(50);
     const double r = rnd.uniform(0.5, 20), e = r * rnd.uniform(1e-3, 0.05);
     const int n = sphere_segments(r, e);
-    const geom::TriangleMesh m = sphere_mesh(c, r, n);
+    const core::TriangleMesh m = sphere_mesh(c, r, n);
     const MeshValidity v = check_mesh(m);
     ASSERT_TRUE(v.valid) << i;
     ASSERT_EQ(v.genus, 0);

@@ -4,7 +4,7 @@
 #include "random_geometry.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/rr_synthesis.h"
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/rod_mesh.h"
@@ -40,9 +40,9 @@ TEST(TetrahedronSolid, ValidWithTheDeterminantVolumeInEitherOrder) {
 
 TEST(TetrahedronSolid, CoplanarVerticesAreRefused) {
   const std::array<Vec3, 4> flat{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 1e-12)};
-  EXPECT_THROW(tetrahedron_solid(flat), geom::InputError);
+  EXPECT_THROW(tetrahedron_solid(flat), core::InputError);
   const std::array<Vec3, 4> nan{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, std::nan(""))};
-  EXPECT_THROW(tetrahedron_solid(nan), geom::InputError);
+  EXPECT_THROW(tetrahedron_solid(nan), core::InputError);
 }
 
 TEST(TetrahedronFrame, FusedRodsAreOneValidSolidOfGenusThree) {
@@ -82,7 +82,7 @@ std::array<Vec3, 4> yu_tetrahedron(double a, double b, double c, double kappa, d
 }
 
 // No triangle whose corners, stored as floats (STL, 3MF, glb), span no area.
-std::size_t float_degenerate_triangles(const geom::TriangleMesh& m) {
+std::size_t float_degenerate_triangles(const core::TriangleMesh& m) {
   std::size_t n = 0;
   for (const auto& t : m.triangles) {
     const Vec3 a = m.vertices[t[0]].cast<float>().cast<double>(), b = m.vertices[t[1]].cast<float>().cast<double>(),
@@ -132,10 +132,10 @@ TEST(TetrahedronFrame, SymmetricTetrahedraAtAnyScaleGiveValidFloatSafeFrames) {
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b) longest = std::max(longest, (p[a] - p[b]).norm());
     const double r = std::max(0.012 * longest, 0.6);
-    geom::TriangleMesh m;
+    core::TriangleMesh m;
     try {
       m = tetrahedron_frame(p, r, 0.05);
-    } catch (const geom::InputError&) {
+    } catch (const core::InputError&) {
       continue;  // nodes that fill an edge: refused, tested below
     }
     const MeshValidity v = check_mesh(m);
@@ -150,7 +150,7 @@ TEST(TetrahedronFrame, SymmetricTetrahedraAtAnyScaleGiveValidFloatSafeFrames) {
 
 TEST(TetrahedronFrame, ShortEdgeIsRefused) {
   const std::array<Vec3, 4> p{Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 20, 0), Vec3(0, 0, 20)};
-  EXPECT_THROW(tetrahedron_frame(p, 1.0, 0.05), geom::InputError);
+  EXPECT_THROW(tetrahedron_frame(p, 1.0, 0.05), core::InputError);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "screwmesh/raytrace/camera.h"
 #include "screwmesh/raytrace/sampler.h"
+#include "screwmesh/geom/vec.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/raytrace/device.h"
 
 namespace {
@@ -65,13 +65,13 @@ TEST(Device, UnknownOrAbsentIsaIsRefusedNamingTheSource) {
   try {
     Device("verbose=0, isa = avx9", "SCREWMESH_EMBREE_CONFIG");
     FAIL() << "isa=avx9 accepted";
-  } catch (const screwmesh::geom::InputError& e) {
+  } catch (const screwmesh::core::InputError& e) {
     EXPECT_EQ(e.field_path, "SCREWMESH_EMBREE_CONFIG");
     EXPECT_NE(e.reason.find("\"avx9\""), std::string::npos) << e.what();
   }
   for (const char* isa : {"sse4.2", "avx", "avx2", "avx512"}) {
     if (!proc_has(isa)) {
-      EXPECT_THROW(Device(std::string("isa=") + isa), screwmesh::geom::InputError) << isa;
+      EXPECT_THROW(Device(std::string("isa=") + isa), screwmesh::core::InputError) << isa;
     }
   }
 }

@@ -17,6 +17,8 @@
 #include "screwmesh/raytrace/device.h"
 #include "screwmesh/raytrace/render.h"
 #include "simple_meshes.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace {
 
@@ -28,7 +30,7 @@ constexpr int kW = 203, kH = 117;
 
 // Parts that shadow and occlude each other, a curved open surface and tubes.
 Scene test_scene(const Device& device) {
-  std::vector<geom::Part> parts = {
+  std::vector<core::Part> parts = {
       {"ground", test::box_mesh(Vec3(-4, -3, -0.2), Vec3(4, 3, 0)), Vec3(0.8, 0.8, 0.8)},
       {"box", test::box_mesh(Vec3(-2.5, -1, 0), Vec3(-1.2, 0.5, 1.4)), Vec3(0.3, 0.5, 0.8)},
       {"sphere", test::sphere_mesh(Vec3(1.5, 0.5, 1.0), 1.0, 32, 64), Vec3(0.8, 0.2, 0.1)},

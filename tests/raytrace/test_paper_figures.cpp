@@ -3,6 +3,7 @@
 
 #include "screwmesh/raytrace/paper_figures.h"
 #include "simple_meshes.h"
+#include "screwmesh/geom/vec.h"
 
 namespace {
 
@@ -11,7 +12,7 @@ using namespace screwmesh::raytrace;
 using geom::Vec3;
 
 // A plain grid mesh of FSC(α, t) (what the mesh module would hand over, without its checks).
-geom::TriangleMesh fsc_grid(const geom::FiniteScrewCylindroid& c, const FscRanges& r, int na, int nt) {
+core::TriangleMesh fsc_grid(const geom::FiniteScrewCylindroid& c, const FscRanges& r, int na, int nt) {
   return test::grid_mesh(na, nt, [&](int i, int j) {
     return c.surface_point(r.alpha0 + (r.alpha1 - r.alpha0) * i / na, r.t0 + (r.t1 - r.t0) * j / nt);
   });

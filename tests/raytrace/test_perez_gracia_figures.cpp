@@ -34,7 +34,7 @@ struct TsaiRoth {
   double reach = 1.2 * std::max(linkage.a, linkage.b);
 
   // A grid of the canonical cylindroid z = A sin 2θ over t ∈ [−reach, reach].
-  geom::TriangleMesh surface(int nt = 90, int nr = 20) const {
+  core::TriangleMesh surface(int nt = 90, int nr = 20) const {
     return test::grid_mesh(nt, nr, [&](int i, int j) {
       const double th = M_PI * i / nt - 0.5 * M_PI, t = reach * (2.0 * j / nr - 1.0);
       return c.principal_frame.apply_point(Vec3(t * std::cos(th), t * std::sin(th), c.amplitude * std::sin(2 * th)));

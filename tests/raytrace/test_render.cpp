@@ -5,11 +5,13 @@
 
 #include <filesystem>
 
-#include "screwmesh/geom/input_error.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/raytrace/figure.h"
 #include "screwmesh/raytrace/png.h"
 #include "screwmesh/raytrace/render.h"
 #include "simple_meshes.h"
+#include "screwmesh/geom/vec.h"
+#include "screwmesh/core/part.h"
 
 namespace {
 
@@ -68,7 +70,7 @@ TEST(Render, EveryNamedViewFramesTheObject) {
       EXPECT_LT(img.at(cx, cy)[1], 128) << name;  // not the white background
       EXPECT_EQ(img.at(0, 0)[1], 255) << name;
     }
-  EXPECT_THROW(View::named("oblique"), geom::InputError);
+  EXPECT_THROW(View::named("oblique"), core::InputError);
 }
 
 // A box standing on a ground plane, seen from the top, lit from +x (camera right): the box's
@@ -195,25 +197,25 @@ TEST(Render, EmptySceneIsAllBackground) {
 }
 
 TEST(Render, BadInputNamesTheField) {
-  geom::Part bad{"part", test::box_mesh(Vec3::Zero(), Vec3::Ones()), Vec3(0.5, 0.5, 0.5)};
+  core::Part bad{"part", test::box_mesh(Vec3::Zero(), Vec3::Ones()), Vec3(0.5, 0.5, 0.5)};
   bad.mesh.triangles[3][1] = 99;
   try {
     Scene s({bad});
     FAIL();
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, "parts[0].mesh.triangles[3]");
   }
   try {
     Scene s({}, {Polyline{{Vec3::Zero()}}});
     FAIL();
-  } catch (const geom::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, "lines[0].points");
   }
   const Scene scene = red_sphere();
   RenderOptions o = small_options();
   o.width = 0;
   EXPECT_THROW(render(scene, Camera::perspective(Vec3(5, 5, 5), Vec3::Zero(), Vec3::UnitZ(), 30, 1), o),
-               geom::InputError);
+               core::InputError);
 }
 
 TEST(Png, FailedWriteLeavesNoFile) {

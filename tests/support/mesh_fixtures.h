@@ -5,10 +5,11 @@
 
 #include "screwmesh/mesh/box_mesh.h"
 #include "screwmesh/mesh/transform_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::test {
 
-using geom::TriangleMesh;
+using core::TriangleMesh;
 using geom::Vec3;
 
 // The axis-aligned box [lo, lo + size].

@@ -3,12 +3,13 @@
 // counter-clockwise seen from outside, and an open grid over a parametrised surface.
 #include <cmath>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::test {
 
-inline geom::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
-  geom::TriangleMesh m;
+inline core::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
+  core::TriangleMesh m;
   for (int i = 0; i < 8; ++i)
     m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
   // Two triangles a face, outward.
@@ -21,8 +22,8 @@ inline geom::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
   return m;
 }
 
-inline geom::TriangleMesh sphere_mesh(const geom::Vec3& c, double r, int rings = 24, int sectors = 48) {
-  geom::TriangleMesh m;
+inline core::TriangleMesh sphere_mesh(const geom::Vec3& c, double r, int rings = 24, int sectors = 48) {
+  core::TriangleMesh m;
   m.vertices.push_back(c + r * geom::Vec3::UnitZ());
   for (int i = 1; i < rings; ++i) {
     const double th = M_PI * i / rings;
@@ -48,8 +49,8 @@ inline geom::TriangleMesh sphere_mesh(const geom::Vec3& c, double r, int rings =
 // The (nu + 1) × (nv + 1) grid of point(i, j), i ∈ [0, nu], j ∈ [0, nv], two triangles a cell:
 // a plain open mesh of a parametrised surface (what the mesh module would hand over, unchecked).
 template <class Point>
-geom::TriangleMesh grid_mesh(int nu, int nv, Point point) {
-  geom::TriangleMesh m;
+core::TriangleMesh grid_mesh(int nu, int nv, Point point) {
+  core::TriangleMesh m;
   for (int i = 0; i <= nu; ++i)
     for (int j = 0; j <= nv; ++j) m.vertices.push_back(point(i, j));
   const auto id = [&](int i, int j) { return std::uint32_t(i * (nv + 1) + j); };

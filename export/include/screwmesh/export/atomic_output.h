@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 class AtomicOutput {
  public:
@@ -33,4 +33,4 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

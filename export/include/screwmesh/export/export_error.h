@@ -4,10 +4,10 @@
 #include <stdexcept>
 #include <string>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 struct ExportError : std::runtime_error {
   explicit ExportError(const std::string& what) : std::runtime_error(what) {}
 };
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

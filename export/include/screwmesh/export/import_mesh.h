@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // The largest mesh file the readers take (docs/file_formats.md, "Reading").
 inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(1) << 30;
@@ -24,19 +24,19 @@ inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t(1) << 30;
 // in millimetres: 25.4 for unit="inch"), in the model's +Z-up frame (a glTF file's +Y up is turned
 // back: (x, y, z) → (x, −z, y)). Normals are ignored and exactly coincident vertices of a part
 // welded, so a closed solid written unindexed (STL) reads back closed. Points and lines are
-// skipped. Throws geom::InputError(path, why) when the file cannot be read, is over the reading
+// skipped. Throws core::InputError(path, why) when the file cannot be read, is over the reading
 // limits, is malformed (the reason names what is wrong, e.g. "face 12: vertex index -5 out of
 // range [0, 226)") or holds no triangle; never reads past its data or allocates beyond the limits.
-std::vector<geom::Part> import_parts(const std::filesystem::path& path);
+std::vector<core::Part> import_parts(const std::filesystem::path& path);
 
 // Every part of the file in one mesh, each part's vertices kept apart (no welding across parts,
 // so that two solids that touch stay two closed solids). Throws as import_parts does.
-geom::TriangleMesh import_mesh(const std::filesystem::path& path);
+core::TriangleMesh import_mesh(const std::filesystem::path& path);
 
 // As import_mesh, for a file's bytes that came without a name (`check -`): the format is told by
 // the bytes themselves (glb and 3MF magic, PLY header, binary STL size, "solid", OBJ vertex
-// lines); an OBJ reads without its .mtl. Throws geom::InputError(where, why) as import_parts
+// lines); an OBJ reads without its .mtl. Throws core::InputError(where, why) as import_parts
 // does, and when no format fits.
-geom::TriangleMesh import_mesh_bytes(std::string_view bytes, const std::string& where);
+core::TriangleMesh import_mesh_bytes(std::string_view bytes, const std::string& where);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

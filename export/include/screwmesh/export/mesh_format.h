@@ -5,7 +5,7 @@
 #include <span>
 #include <string_view>
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 enum class MeshFormat { stl_binary, stl_ascii, obj, ply, glb, threemf };
 
@@ -33,4 +33,4 @@ double file_units_per_millimetre(MeshFormat f);
 // metres, everything else millimetres).
 double file_units_per_millimetre(const std::filesystem::path& path);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

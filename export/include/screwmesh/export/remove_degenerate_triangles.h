@@ -3,21 +3,21 @@
 // triangle is judged on its corners rounded to float, as the file will hold them.
 #include <string_view>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // Returns mesh without its triangles that repeat a vertex index (no surface, no normal; dropping
 // one keeps a closed mesh closed) and without the vertices no triangle uses. Throws ExportError
 // naming part_name and the triangle when a triangle has three distinct indices but zero area in
 // float coordinates (a T-junction or a doubled vertex: removing it would open the mesh), when an
 // index is out of range, or when a coordinate is not finite.
-geom::TriangleMesh remove_degenerate_triangles(const geom::TriangleMesh& mesh,
+core::TriangleMesh remove_degenerate_triangles(const core::TriangleMesh& mesh,
                                                std::string_view part_name);
 
 // Checks mesh as remove_degenerate_triangles does, with the same refusals, without copying it:
 // true when that would return mesh unchanged (no triangle repeats an index, every vertex is used),
 // so that the mesh may be written as it is.
-bool has_nothing_to_remove(const geom::TriangleMesh& mesh, std::string_view part_name);
+bool has_nothing_to_remove(const core::TriangleMesh& mesh, std::string_view part_name);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

@@ -5,9 +5,9 @@
 
 #include "screwmesh/export/atomic_output.h"
 #include "screwmesh/export/mesh_format.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // Writes parts to path in format f, lengths in millimetres (glTF: metres, file_units_per_millimetre,
 // and +Y up by a rotation on the root node). OBJ, glTF and 3MF keep one named node, mesh and
@@ -21,10 +21,10 @@ namespace screwmesh::io {
 // .mtl. The bytes depend on the parts alone. Staged into `out`: nothing appears until
 // out.commit(). Returns the number of triangles written. Throws ExportError: empty or duplicate
 // part names, no parts, degenerate geometry, write failure.
-std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f,
+std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f,
                        AtomicOutput& out);
 
 // The same, committed at once: on failure neither a partial file nor a temporary is left.
-std::size_t write_mesh(std::span<const geom::Part> parts, const std::filesystem::path& path, MeshFormat f);
+std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

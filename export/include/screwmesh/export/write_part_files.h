@@ -7,9 +7,9 @@
 
 #include "screwmesh/export/atomic_output.h"
 #include "screwmesh/export/mesh_format.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 
-namespace screwmesh::io {
+namespace screwmesh::export_ {
 
 // One file written, for the run manifest (CONTRACT.md: path, part, format, triangles).
 struct WrittenFile {
@@ -28,8 +28,8 @@ std::string file_name(const std::string& stem, MeshFormat f);
 // The files are written in parallel (TBB); the list is in the order above whatever the threads.
 // Staged in `out`: nothing appears until out.commit(). Throws ExportError (also when two files
 // would get the same name).
-std::vector<WrittenFile> write_part_files(std::span<const geom::Part> parts, const std::filesystem::path& dir,
+std::vector<WrittenFile> write_part_files(std::span<const core::Part> parts, const std::filesystem::path& dir,
                                           std::span<const MeshFormat> formats, const std::string& assembly_name,
                                           AtomicOutput& out);
 
-}  // namespace screwmesh::io
+}  // namespace screwmesh::export_

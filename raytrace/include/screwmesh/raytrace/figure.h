@@ -11,12 +11,13 @@
 #include "screwmesh/raytrace/image.h"
 #include "screwmesh/raytrace/render.h"
 #include "screwmesh/raytrace/scene.h"
+#include "screwmesh/core/part.h"
 
 namespace screwmesh::raytrace {
 
 struct Figure {
   std::string name;                    // what the figure shows, e.g. "ramahi-tokad-fig2"
-  std::vector<geom::Part> parts;
+  std::vector<core::Part> parts;
   std::vector<Polyline> lines;
   View view = View::isometric();
   Projection projection = Projection::perspective;

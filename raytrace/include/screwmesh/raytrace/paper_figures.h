@@ -44,7 +44,7 @@ struct FscRanges {
 // caller's mesh of it over `ranges` (empty: generators only) — with `generators` generators at
 // equal steps of α drawn on it, the nodal line between the surface's ends (eqs. 21-22) and the
 // two principal axes (the central generators).
-Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, geom::TriangleMesh surface,
+Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, core::TriangleMesh surface,
                             const FscRanges& ranges = {}, int generators = 16,
                             const FigurePalette& palette = {});
 

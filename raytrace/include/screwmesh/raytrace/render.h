@@ -7,6 +7,7 @@
 #include "screwmesh/raytrace/camera.h"
 #include "screwmesh/raytrace/image.h"
 #include "screwmesh/raytrace/scene.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/part.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/raytrace/device.h"
 
@@ -39,7 +39,7 @@ class Scene {
   // Throws InputError("parts[i]…" / "lines[i]…") for non-finite coordinates, out-of-range
   // indices, lines with fewer than 2 points or a negative radius, colours outside [0, 1].
   // The scene is built on `device`, whose instruction set traces it.
-  explicit Scene(std::vector<geom::Part> parts, std::vector<Polyline> lines = {},
+  explicit Scene(std::vector<core::Part> parts, std::vector<Polyline> lines = {},
                  double smooth_angle_deg = 35.0, const Device& device = Device::process());
   ~Scene();
   Scene(Scene&&) noexcept;

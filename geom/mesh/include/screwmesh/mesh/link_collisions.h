@@ -12,7 +12,7 @@ namespace screwmesh::mesh {
 // The pairs (i, j), i < j, of links whose solids intersect (exact predicates, CGAL
 // Polygon_mesh_processing::do_intersect with volume tests; a link that is not a valid solid
 // collides with everything).
-std::vector<std::array<int, 2>> colliding_links(const std::array<geom::TriangleMesh, 4>& links);
+std::vector<std::array<int, 2>> colliding_links(const std::array<core::TriangleMesh, 4>& links);
 
 // The joint axes (world, input unit) of the linkage at input angle θ (radians); called from
 // several threads at once.

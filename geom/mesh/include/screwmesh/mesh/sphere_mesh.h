@@ -1,6 +1,7 @@
 #pragma once
 // sphere_mesh: a latitude-longitude sphere as a closed outward triangle mesh.
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
@@ -9,7 +10,7 @@ namespace screwmesh::mesh {
 // first meridian at `phase` (rad) from any_perpendicular(pole) (a lathe_mesh). Booleans want
 // their operands in general position: a caller fusing the sphere with other lathes turns its
 // poles and meridians away from theirs. sphere_segments(radius, chordal_error) gives segments.
-geom::TriangleMesh sphere_mesh(const geom::Vec3& center, double radius, int segments,
+core::TriangleMesh sphere_mesh(const geom::Vec3& center, double radius, int segments,
                                const geom::Vec3& pole = geom::Vec3::UnitZ(), double phase = 0.0);
 
 }  // namespace screwmesh::mesh

@@ -2,7 +2,7 @@
 // mesh_union: the boolean union of closed solids (CGAL corefinement; inputs are copied, not modified).
 #include <vector>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
 namespace screwmesh::mesh {
 
@@ -10,7 +10,7 @@ namespace screwmesh::mesh {
 // Returns one closed mesh bounding the union (disjoint solids stay separate components).
 // Throws std::runtime_error when corefinement cannot produce a manifold result (e.g. an input
 // that is not a solid, or inputs touching along a non-manifold edge).
-geom::TriangleMesh mesh_union(const std::vector<geom::TriangleMesh>& solids);
-geom::TriangleMesh mesh_union(const geom::TriangleMesh& a, const geom::TriangleMesh& b);
+core::TriangleMesh mesh_union(const std::vector<core::TriangleMesh>& solids);
+core::TriangleMesh mesh_union(const core::TriangleMesh& a, const core::TriangleMesh& b);
 
 }  // namespace screwmesh::mesh

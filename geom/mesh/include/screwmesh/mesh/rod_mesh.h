@@ -1,6 +1,7 @@
 #pragma once
 // rod_mesh: a capped circular cylinder (a rod, a pin, a boss) as a closed outward triangle mesh.
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
@@ -9,7 +10,7 @@ namespace screwmesh::mesh {
 // (2π r / segments) along it so that no face is much longer than wide, closed by two fans. phase (radians) turns the ring about
 // the axis, from the reference direction any_perpendicular(b − a).
 // Volume: (segments/2) r² sin(2π/segments) |b − a|.
-geom::TriangleMesh rod_mesh(const geom::Vec3& a, const geom::Vec3& b, double radius, int segments,
+core::TriangleMesh rod_mesh(const geom::Vec3& a, const geom::Vec3& b, double radius, int segments,
                             double phase = 0.0);
 
 }  // namespace screwmesh::mesh

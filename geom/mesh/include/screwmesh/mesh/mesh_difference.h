@@ -2,13 +2,13 @@
 // mesh_difference: a solid with other solids cut out of it (CGAL corefinement; inputs copied).
 #include <vector>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
 namespace screwmesh::mesh {
 
 // solid minus the union of cutters; all valid closed solids (mm). Throws std::runtime_error when
 // corefinement cannot produce a manifold result.
-geom::TriangleMesh mesh_difference(const geom::TriangleMesh& solid,
-                                   const std::vector<geom::TriangleMesh>& cutters);
+core::TriangleMesh mesh_difference(const core::TriangleMesh& solid,
+                                   const std::vector<core::TriangleMesh>& cutters);
 
 }  // namespace screwmesh::mesh

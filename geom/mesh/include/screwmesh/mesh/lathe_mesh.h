@@ -3,7 +3,8 @@
 #include <array>
 #include <vector>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
@@ -14,7 +15,7 @@ namespace screwmesh::mesh {
 // solid of genus 0, the end points become poles) or it lies off the axis (r > 0 everywhere) and
 // is closed by joining its last point to its first (a ring, genus 1). Profile points must be
 // distinct and the profile simple; the result is then a valid solid.
-geom::TriangleMesh lathe_mesh(const geom::Vec3& origin, const geom::Vec3& axis,
+core::TriangleMesh lathe_mesh(const geom::Vec3& origin, const geom::Vec3& axis,
                               const std::vector<std::array<double, 2>>& profile, int segments,
                               double phase = 0.0);
 

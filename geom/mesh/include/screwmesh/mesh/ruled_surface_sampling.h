@@ -22,7 +22,7 @@ struct RuledSurfaceSampling {
 // end), and until consecutive directions differ by at most the chord that keeps the twist term of
 // the triangles within the other half. Intervals shrink wherever the generators turn or move fast
 // (e.g. near α = ±π on a finite screw cylindroid); a discontinuous generator stops bisecting at
-// 1e-12 of the u range. Throws geom::InputError ("chordal_error") for a non-positive or
+// 1e-12 of the u range. Throws core::InputError ("chordal_error") for a non-positive or
 // non-finite error, ("u", "t") for empty or non-finite ranges.
 RuledSurfaceSampling sample_ruled_surface(const RuledSurface& s, double chordal_error);
 

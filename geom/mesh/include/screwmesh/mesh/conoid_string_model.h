@@ -1,6 +1,6 @@
 #pragma once
 // conoid_string_model: a cylindroid as a string model — generator rods fused to a nodal-line rod.
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 #include "screwmesh/mesh/ruled_surface.h"
 
 namespace screwmesh::mesh {
@@ -18,10 +18,10 @@ struct StringModelOptions {
 // generator of s over [t0, t1] and a rod along nodal_line (world) over the heights where those
 // generators cross it, extended by the nodal radius; fused by corefinement (mesh_union). Every
 // generator of a right conoid crosses its nodal line, so the model is one piece when t0 < 0 < t1
-// by more than the nodal radius. Throws geom::InputError ("generators", "rod_radius",
+// by more than the nodal radius. Throws core::InputError ("generators", "rod_radius",
 // "nodal_radius", "chordal_error") for bad values, ("t") when the rods would not reach across the
 // nodal rod, and those of conoid_slab's nodal-line check ("nodal_line").
-geom::TriangleMesh conoid_string_model(const RuledSurface& s, const geom::Line& nodal_line,
+core::TriangleMesh conoid_string_model(const RuledSurface& s, const geom::Line& nodal_line,
                                        const StringModelOptions& options);
 
 }  // namespace screwmesh::mesh

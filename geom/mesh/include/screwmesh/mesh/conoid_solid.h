@@ -1,7 +1,7 @@
 #pragma once
 // conoid_solid: the printable solid of a cylindroid (any right conoid), valid although the surface
 // passes through itself along its nodal segment.
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 #include "screwmesh/mesh/ruled_surface.h"
 
 namespace screwmesh::mesh {
@@ -23,9 +23,9 @@ struct SolidOptions {
 // fused by CGAL corefinement (mesh_union). The slab's inner walls lie strictly inside the hub and
 // its top and bottom cross the hub's side transversally, so the two never touch tangentially or
 // share a face. Partial ranges that stay away from the nodal line need no hub and no union.
-// Throws geom::InputError: ("thickness", "chordal_error", "hub_radius") for non-positive or
+// Throws core::InputError: ("thickness", "chordal_error", "hub_radius") for non-positive or
 // non-finite values, and those of conoid_slab.
-geom::TriangleMesh conoid_solid(const RuledSurface& s, const geom::Line& nodal_line,
+core::TriangleMesh conoid_solid(const RuledSurface& s, const geom::Line& nodal_line,
                                 const SolidOptions& options);
 
 }  // namespace screwmesh::mesh

@@ -1,13 +1,13 @@
 #pragma once
 // conoid_slab: the thickened part of a right conoid (every cylindroid) away from its nodal line.
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 #include "screwmesh/mesh/ruled_surface.h"
 
 namespace screwmesh::mesh {
 
 // A slab and what a hub around the nodal line must cover to complete it (lengths in mm).
 struct ConoidSlab {
-  geom::TriangleMesh mesh;  // closed, outward; empty when the whole surface lies within inner_radius
+  core::TriangleMesh mesh;  // closed, outward; empty when the whole surface lies within inner_radius
   double hub_z_min = 0.0, hub_z_max = 0.0;  // along the nodal line from its point(): the heights a
                                             // hub must enclose (the slab's inner walls, the core)
   bool needs_hub = false;  // the surface comes within inner_radius of the nodal line
@@ -15,7 +15,7 @@ struct ConoidSlab {
 
 // The slab of s beyond inner_radius from its nodal line, of normal thickness `thickness`.
 // s must be a right conoid about nodal_line (world): every generator meets it at right angles
-// (both cylindroids do); geom::InputError ("nodal_line") otherwise, and ("u") if the generators
+// (both cylindroids do); core::InputError ("nodal_line") otherwise, and ("u") if the generators
 // turn about it non-monotonically or through more than a half turn. Off the nodal line the surface
 // is the graph z = f(ρ, φ) over a plane normal to it (ρ > 0 the distance, φ the turn of the
 // generator), so thickening along the nodal line, by ± (thickness/2) √(1 + (∂z/∂φ)²/ρ²) (the

@@ -3,20 +3,21 @@
 // linkage, Perez Gracia §4.6) as a solid and as an edge frame of fused rods.
 #include <array>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
+#include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
 
 // The solid tetrahedron with the given vertices (mm), oriented outward whatever their order.
-// Throws geom::InputError("tetrahedron", …) when the vertices are (nearly) coplanar:
+// Throws core::InputError("tetrahedron", …) when the vertices are (nearly) coplanar:
 // |volume| ≤ 1e-9 · (longest edge)³.
-geom::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& vertices);
+core::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& vertices);
 
 // The six edges as rods of rod_radius (mm), fused at the vertices with node spheres of
 // tetrahedron_node_radius (mm), tessellated within chordal_error (mm); one valid closed solid of
-// genus 3 (CGAL corefinement union). Throws geom::InputError("tetrahedron", …) when an edge is
+// genus 3 (CGAL corefinement union). Throws core::InputError("tetrahedron", …) when an edge is
 // not longer than the radii of its two nodes.
-geom::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& vertices, double rod_radius,
+core::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& vertices, double rod_radius,
                                      double chordal_error, double node_radius_ratio = 1.35);
 
 // The radius (mm) of the node sphere at vertex i of the frame: node_radius_ratio (≥ 1) × rod

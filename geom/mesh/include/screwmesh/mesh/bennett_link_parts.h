@@ -8,7 +8,7 @@
 
 #include "screwmesh/geom/line.h"
 #include "screwmesh/geom/rigid_transform.h"
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
 namespace screwmesh::mesh {
 
@@ -33,13 +33,13 @@ struct LinkPartDimensions {
 };
 
 struct BennettLinkParts {
-  std::array<geom::TriangleMesh, 4> links;  // world frame at the build pose, mm
+  std::array<core::TriangleMesh, 4> links;  // world frame at the build pose, mm
   std::array<geom::Line, 4> axes;           // the joint axes of the build pose (input unit)
   LinkPartDimensions dimensions;
 };
 
 // The parts for the joint axes of one pose (world, input length unit; axis i is joint i).
-// Throws geom::InputError("joint_axes[i]", …) for a non-finite axis, two consecutive axes that are
+// Throws core::InputError("joint_axes[i]", …) for a non-finite axis, two consecutive axes that are
 // parallel or meet (a link needs skew axes), and ("link_parts", …) for options that leave no wall
 // around a hole or no room for a bar.
 BennettLinkParts bennett_link_parts(const std::array<geom::Line, 4>& joint_axes,
@@ -52,7 +52,7 @@ geom::RigidTransform link_motion(const BennettLinkParts& parts, int link,
                                  const std::array<geom::Line, 4>& axes);
 
 // The four links moved to the pose with the given joint axes.
-std::array<geom::TriangleMesh, 4> posed_links(const BennettLinkParts& parts,
+std::array<core::TriangleMesh, 4> posed_links(const BennettLinkParts& parts,
                                               const std::array<geom::Line, 4>& axes);
 
 }  // namespace screwmesh::mesh

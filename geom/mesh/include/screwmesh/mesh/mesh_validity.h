@@ -2,7 +2,7 @@
 // mesh_validity: what a slicer and a renderer need of a printable solid, measured on a TriangleMesh.
 #include <cstddef>
 
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
 namespace screwmesh::mesh {
 
@@ -33,6 +33,6 @@ struct MeshValidity {
 // Checks mesh (vertices in mm). Self-intersections use CGAL's exact predicates
 // (Polygon_mesh_processing::does_self_intersect); the orientation of nested shells uses
 // Polygon_mesh_processing::does_bound_a_volume. Cost: O(n log n); ~0.3 s for 200k triangles.
-MeshValidity check_mesh(const geom::TriangleMesh& mesh);
+MeshValidity check_mesh(const core::TriangleMesh& mesh);
 
 }  // namespace screwmesh::mesh

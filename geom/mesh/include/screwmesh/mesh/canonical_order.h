@@ -1,6 +1,6 @@
 #pragma once
 // canonical_order: a mesh's vertices and triangles in an order that depends on its geometry alone.
-#include "screwmesh/geom/triangle_mesh.h"
+#include "screwmesh/core/triangle_mesh.h"
 
 namespace screwmesh::mesh {
 
@@ -10,6 +10,6 @@ namespace screwmesh::mesh {
 // order that follows the addresses of its internal boxes and meshes (heap and stack layout: it
 // differed between two runs of one spec in one batch); this order makes the same solid the
 // same bytes in every file.
-geom::TriangleMesh canonical_order(const geom::TriangleMesh& mesh);
+core::TriangleMesh canonical_order(const core::TriangleMesh& mesh);
 
 }  // namespace screwmesh::mesh

@@ -5,13 +5,14 @@
 #include <cmath>
 
 #include "model.h"
+#include "screwmesh/figures/figure_palette.h"
+#include "screwmesh/figures/perez_gracia_figures.h"
+#include "screwmesh/figures/ramahi_tokad_figures.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 #include "screwmesh/mesh/conoid_solid.h"
 #include "screwmesh/mesh/conoid_string_model.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
-#include "screwmesh/raytrace/paper_figures.h"
-#include "screwmesh/raytrace/perez_gracia_figures.h"
 #include "subcommands.h"
 
 namespace screwmesh::cli {
@@ -21,8 +22,7 @@ namespace {
 // Generators reach this many half nodal lengths either side of the nodal line (Ramahi-Tokad
 // Fig. 2: t ∈ [−6, 6] for a half length of 2.31).
 constexpr double kReach = 2.6;
-const geom::Vec3 kSurfaceColor = raytrace::FigurePalette{}.surface;
-const geom::Vec3 kStringColor(0.35, 0.45, 0.60);
+const figures::FigurePalette kPalette;  // the parts' colours, as the figures show them
 
 // The solids of a ruled surface about its nodal line, as the spec asks for them.
 void add_surface_solids(const RunSpec& spec, const mesh::RuledSurface& s, const geom::Line& nodal, Model& m) {
@@ -31,12 +31,12 @@ void add_surface_solids(const RunSpec& spec, const mesh::RuledSurface& s, const 
       mesh::SolidOptions o;
       o.thickness = spec.thickness_mm;
       o.chordal_error = spec.chordal_error_mm;
-      m.parts.push_back({"cylindroid", mesh::conoid_solid(s, nodal, o), kSurfaceColor});
+      m.parts.push_back({"cylindroid", mesh::conoid_solid(s, nodal, o), kPalette.surface});
     } else if (solid == "cylindroid-strings") {
       mesh::StringModelOptions o;
       o.rod_radius = std::max(0.5 * spec.thickness_mm, 0.4);
       o.chordal_error = spec.chordal_error_mm;
-      m.parts.push_back({"cylindroid-strings", mesh::conoid_string_model(s, nodal, o), kStringColor});
+      m.parts.push_back({"cylindroid-strings", mesh::conoid_string_model(s, nodal, o), kPalette.strings});
     } else {
       throw core::InputError("solids", "\"" + solid + "\" needs a three-position task");
     }
@@ -55,11 +55,11 @@ Model line_displacement_model(const RunSpec& spec) {
   const mesh::RuledSurface s = mesh::finite_screw_cylindroid_surface(c, -M_PI, M_PI, -t, t);
   add_surface_solids(spec, s, c.nodal_line(), m);
   // Figure 2 of Ramahi-Tokad: π − 0.001 ≥ α ≥ −π + 0.001
-  const raytrace::FscRanges ranges{-M_PI + 0.001, M_PI - 0.001, -t, t};
+  const figures::FscRanges ranges{-M_PI + 0.001, M_PI - 0.001, -t, t};
   const mesh::RuledSurface shown =
       mesh::finite_screw_cylindroid_surface(c, ranges.alpha0, ranges.alpha1, ranges.t0, ranges.t1);
   m.scenes["ramahi-tokad-fig2"] = m.scenes["cylindroid"] =
-      raytrace::ramahi_tokad_figure2(c, mesh::ruled_surface_mesh(shown, spec.chordal_error_mm), ranges);
+      figures::ramahi_tokad_figure2(c, mesh::ruled_surface_mesh(shown, spec.chordal_error_mm), ranges);
   return m;
 }
 
@@ -77,8 +77,8 @@ Model screws_model(const RunSpec& spec) {
   const mesh::RuledSurface s = mesh::cylindroid_surface(mm.principal_frame, mm.amplitude, -0.5 * M_PI, 0.5 * M_PI, -t, t);
   add_surface_solids(spec, s, mesh::cylindroid_nodal_line(mm.principal_frame), m);
   const core::TriangleMesh shown = mesh::ruled_surface_mesh(s, spec.chordal_error_mm);
-  m.scenes["perez-gracia-fig3.1"] = raytrace::two_screw_cylindroid_figure(mm, shown, t);
-  m.scenes["perez-gracia-fig3.2"] = m.scenes["cylindroid"] = raytrace::principal_axes_figure(mm, shown, t);
+  m.scenes["perez-gracia-fig3.1"] = figures::two_screw_cylindroid_figure(mm, shown, t);
+  m.scenes["perez-gracia-fig3.2"] = m.scenes["cylindroid"] = figures::principal_axes_figure(mm, shown, t);
   return m;
 }
 

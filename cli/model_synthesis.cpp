@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "model.h"
+#include "screwmesh/figures/figure_palette.h"
+#include "screwmesh/figures/perez_gracia_figures.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/rr_synthesis.h"
 #include "screwmesh/mesh/bennett_link_parts.h"
@@ -13,7 +15,6 @@
 #include "screwmesh/mesh/link_collisions.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 #include "screwmesh/mesh/tetrahedron_solid.h"
-#include "screwmesh/raytrace/perez_gracia_figures.h"
 #include "side_by_side.h"
 #include "subcommands.h"
 #include "screwmesh/core/part.h"
@@ -23,10 +24,7 @@ namespace screwmesh::cli {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-const geom::Vec3 kSurfaceColor = raytrace::FigurePalette{}.surface;
-const geom::Vec3 kTetraColor = raytrace::FigurePalette{}.tetrahedron;
-const std::array<geom::Vec3, 4> kLinkColors = {geom::Vec3(0.75, 0.20, 0.15), geom::Vec3(0.20, 0.45, 0.75),
-                                               geom::Vec3(0.85, 0.65, 0.20), geom::Vec3(0.35, 0.35, 0.38)};
+const figures::FigurePalette kPalette;  // the parts' colours, as the figures show them
 
 geom::Line scaled(const geom::Line& l, double k) { return {l.direction, k * l.moment}; }
 
@@ -42,7 +40,7 @@ bool figures_need_links(const RunSpec& spec) {
 
 std::vector<core::Part> link_parts(const std::array<core::TriangleMesh, 4>& links) {
   std::vector<core::Part> out;
-  for (int i = 0; i < 4; ++i) out.push_back({"link-" + std::to_string(i + 1), links[i], kLinkColors[i]});
+  for (int i = 0; i < 4; ++i) out.push_back({"link-" + std::to_string(i + 1), links[i], kPalette.links[i]});
   return out;
 }
 
@@ -87,7 +85,7 @@ void add_figures(Model& m, const geom::RRSynthesis& syn, const geom::BennettLink
   const geom::TwoScrewCylindroid c = scaled_cylindroid(syn.cylindroid, m.scale_mm);
   const core::TriangleMesh shown = mesh::ruled_surface_mesh(surface, chordal_error);
   const std::vector<core::Part> posed = links.links[0].empty() ? std::vector<core::Part>{} : link_parts(posed_links);
-  using namespace raytrace;
+  using namespace figures;
   auto& s = m.scenes;
   s["perez-gracia-fig2.6"] = constraint_manifold_figure(linkage, c, shown, reach);
   s["perez-gracia-fig3.1"] = two_screw_cylindroid_figure(c, shown, reach);
@@ -104,8 +102,8 @@ void add_figures(Model& m, const geom::RRSynthesis& syn, const geom::BennettLink
   const auto linkage_at = [linkage, parts, c, reach](double theta) {
     const geom::BennettPose p = linkage.at(linkage.reference_angle + theta);
     const bool solid = !parts->links[0].empty();
-    Figure f = bennett_linkage_figure(p, solid ? link_parts(mesh::posed_links(*parts, p.axes)) : std::vector<core::Part>{},
-                                      c, reach);
+    raytrace::Figure f = bennett_linkage_figure(
+        p, solid ? link_parts(mesh::posed_links(*parts, p.axes)) : std::vector<core::Part>{}, c, reach);
     f.name = "bennett-motion";
     return f;
   };
@@ -164,12 +162,12 @@ Model build_synthesis_model(const RunSpec& spec) {
   const double rod = std::max(0.012 * k * std::max(unit.a, unit.b), 0.6);
   for (const std::string& solid : spec.solids) {
     if (solid == "cylindroid") {
-      m.parts.push_back({"cylindroid", cylindroid_solid, kSurfaceColor});
+      m.parts.push_back({"cylindroid", cylindroid_solid, kPalette.surface});
     } else if (solid == "tetrahedron") {
-      m.parts.push_back({"tetrahedron", mesh::tetrahedron_solid(pose.feet), kTetraColor});
+      m.parts.push_back({"tetrahedron", mesh::tetrahedron_solid(pose.feet), kPalette.tetrahedron});
     } else if (solid == "tetrahedron-frame") {
       m.parts.push_back({"tetrahedron-frame", mesh::tetrahedron_frame(pose.feet, rod, spec.chordal_error_mm),
-                         kTetraColor});
+                         kPalette.tetrahedron});
     } else if (solid == "links") {
       for (auto& p : link_parts(links.links)) m.parts.push_back(std::move(p));
     } else if (solid == "assembly") {

@@ -17,17 +17,17 @@ endfunction()
 screwmesh_test_suite(geom_tests geom screwmesh_geom)
 screwmesh_test_suite(cli_tests cli screwmesh_cli)
 # Suites of the optional modules, once their library exists.
-foreach(suite mesh export raytrace)
+foreach(suite mesh export raytrace figures)
   if(TARGET screwmesh_${suite})
     screwmesh_test_suite(${suite}_tests ${suite} screwmesh_${suite})
   endif()
 endforeach()
-# The renderer's and the run's tests once per instruction set Embree may pick on users' CPUs
-# (issue 13): one ctest each, skipped where this CPU lacks it (tests/run_with_isa.sh).
-if(TARGET raytrace_tests)
+# The renderer's, the presets' and the run's tests once per instruction set Embree may pick on
+# users' CPUs (issue 13): one ctest each, skipped where this CPU lacks it (tests/run_with_isa.sh).
+if(TARGET raytrace_tests AND TARGET figures_tests)
   foreach(isa sse4.2 avx avx2 avx512)
     add_test(NAME isa.${isa} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_isa.sh ${isa}
-             $<TARGET_FILE:raytrace_tests> $<TARGET_FILE:cli_tests>)
+             $<TARGET_FILE:raytrace_tests> $<TARGET_FILE:figures_tests> $<TARGET_FILE:cli_tests>)
     set_tests_properties(isa.${isa} PROPERTIES SKIP_RETURN_CODE 77 LABELS isa TIMEOUT 1200)
   endforeach()
 endif()

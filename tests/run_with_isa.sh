@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# run_with_isa.sh ISA RAYTRACE_TESTS CLI_TESTS: the renderer's tests and the run tests with
-# Embree pinned to one instruction set (SCREWMESH_EMBREE_CONFIG=isa=ISA, CONTRACT.md), so that
-# the narrower paths users' CPUs take are tested on this one. Exit 77 (ctest: skipped) when this
-# CPU cannot execute ISA: Embree would run it anyway and die of an illegal instruction.
+# run_with_isa.sh ISA RAYTRACE_TESTS FIGURES_TESTS CLI_TESTS: the renderer's tests, the presets'
+# tests and the run tests with Embree pinned to one instruction set
+# (SCREWMESH_EMBREE_CONFIG=isa=ISA, CONTRACT.md), so that the narrower paths users' CPUs take are
+# tested on this one. Exit 77 (ctest: skipped) when this CPU cannot execute ISA: Embree would
+# run it anyway and die of an illegal instruction.
 set -euo pipefail
-isa=$1 raytrace_tests=$2 cli_tests=$3
+isa=$1 raytrace_tests=$2 figures_tests=$3 cli_tests=$4
 flags=" $(grep -m1 '^flags' /proc/cpuinfo | cut -d: -f2) "
 need() {
   for f in "$@"; do
@@ -20,4 +21,5 @@ case $isa in
 esac
 export SCREWMESH_EMBREE_CONFIG="isa=$isa"
 "$raytrace_tests" --gtest_brief=1
+"$figures_tests" --gtest_brief=1
 "$cli_tests" --gtest_brief=1 --gtest_filter='CliRun*'

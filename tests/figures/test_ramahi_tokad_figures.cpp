@@ -1,13 +1,14 @@
-// The papers' figure presets: the right geometry in the right place.
+// Ramahi-Tokad's Example 1 and the preset of its Figure 2: the right geometry in the right place.
 #include <gtest/gtest.h>
 
-#include "screwmesh/raytrace/paper_figures.h"
-#include "simple_meshes.h"
+#include "screwmesh/figures/ramahi_tokad_figures.h"
 #include "screwmesh/geom/vec.h"
+#include "simple_meshes.h"
 
 namespace {
 
 using namespace screwmesh;
+using namespace screwmesh::figures;
 using namespace screwmesh::raytrace;
 using geom::Vec3;
 

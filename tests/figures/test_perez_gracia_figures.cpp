@@ -10,13 +10,14 @@
 
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/rr_synthesis.h"
-#include "screwmesh/raytrace/perez_gracia_figures.h"
+#include "screwmesh/figures/perez_gracia_figures.h"
 #include "screwmesh/raytrace/png.h"
 #include "simple_meshes.h"
 
 namespace {
 
 using namespace screwmesh;
+using namespace screwmesh::figures;
 using namespace screwmesh::raytrace;
 using geom::Vec3;
 

@@ -1,72 +1,74 @@
 #pragma once
 // The lost figures of Perez Gracia's thesis (Figs. 2.6, 3.1, 3.2, 4.5, 6.1-6.5) as Figure presets.
 // The kinematics come from geom (TwoScrewCylindroid, BennettLinkage); surfaces and solids are the
-// caller's TriangleMesh / Part values (the mesh module makes them — raytrace does not link CGAL).
+// caller's TriangleMesh / Part values (the mesh module makes them — figures does not link CGAL).
 // Every preset is seen from the cylindroid's principal frame (nodal line upright, between the
 // principal axes), so a linkage and its cylindroid are drawn alike in every figure; `reach` is
 // the half length of the drawn lines, in the figure's length unit.
 #include <vector>
 
+#include "screwmesh/core/part.h"
+#include "screwmesh/core/triangle_mesh.h"
+#include "screwmesh/figures/figure_palette.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
-#include "screwmesh/raytrace/paper_figures.h"
-#include "screwmesh/core/part.h"
+#include "screwmesh/raytrace/figure.h"
 
-namespace screwmesh::raytrace {
+namespace screwmesh::figures {
 
 // The view of every Perez Gracia preset: cylindroid_view of c's principal frame.
-View principal_view(const geom::TwoScrewCylindroid& c, double elevation_deg = 20.0);
+raytrace::View principal_view(const geom::TwoScrewCylindroid& c, double elevation_deg = 20.0);
 
 // The screw axes of the coupler's displacements from the build pose: generator k of `count` is
 // the axis of F_2(θ_k) F_2(θ_ref)⁻¹ (the coupler frame, BennettPose::coupler) at θ_k = θ_ref +
 // 2π (k + ½)/count, drawn over `reach` either side of the point nearest c's centre.
 // By Huang's theorem (Perez Gracia §2.5.2) each lies on the linkage's cylindroid.
-std::vector<Polyline> coupler_screw_axes(const geom::BennettLinkage& linkage,
-                                         const geom::TwoScrewCylindroid& c, double reach,
-                                         int count, const Vec3& color, double radius);
+std::vector<raytrace::Polyline> coupler_screw_axes(const geom::BennettLinkage& linkage,
+                                                   const geom::TwoScrewCylindroid& c, double reach,
+                                                   int count, const Vec3& color, double radius);
 
 // Fig. 2.6: the cylindroid as the constraint manifold of the Bennett linkage — `surface` (the
 // caller's mesh of c) with `generators` coupler screw axes on it and its nodal segment.
-Figure constraint_manifold_figure(const geom::BennettLinkage& linkage,
-                                  const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
-                                  double reach, int generators = 12,
-                                  const FigurePalette& palette = {});
+raytrace::Figure constraint_manifold_figure(const geom::BennettLinkage& linkage,
+                                            const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
+                                            double reach, int generators = 12,
+                                            const FigurePalette& palette = {});
 
 // Fig. 3.1: the linear combination of two screws generates a cylindroid — the axes of S_A and
 // S_B (c.screw_a, c.screw_b), their common normal between the feet, extended to the nodal
 // segment, and `surface`.
-Figure two_screw_cylindroid_figure(const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
-                                   double reach, const FigurePalette& palette = {});
+raytrace::Figure two_screw_cylindroid_figure(const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
+                                             double reach, const FigurePalette& palette = {});
 
 // Fig. 3.2: the principal axes in the middle of the cylindroid at right angles — `surface`, the
 // axes of P_max and P_min through the centre (eqs. 3.19-3.21), 10 % longer than `reach` so that
 // their ends stand clear of the surface, and the nodal segment between the ends z0 ± A.
-Figure principal_axes_figure(const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
-                             double reach, const FigurePalette& palette = {});
+raytrace::Figure principal_axes_figure(const geom::TwoScrewCylindroid& c, core::TriangleMesh surface,
+                                       double reach, const FigurePalette& palette = {});
 
 // Fig. 4.5: the joints of the Bennett linkage at the vertices of the tetrahedron — the four
 // joint axes of `pose` through its feet, the four links (common normals, edges of the
 // tetrahedron) and the two diagonals, over the caller's `tetrahedron` solid (may be empty).
-Figure tetrahedron_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
-                          core::TriangleMesh tetrahedron, double reach,
-                          const FigurePalette& palette = {});
+raytrace::Figure tetrahedron_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
+                                    core::TriangleMesh tetrahedron, double reach,
+                                    const FigurePalette& palette = {});
 
 // Fig. 6.1: the joint axes of both dyads (G, W and H, V at `pose`) and the initial screws S12,
 // S13 (c's generating screws) in the principal axes frame, whose axes are drawn through the centre.
-Figure joint_axes_and_screws_figure(const geom::BennettPose& pose,
-                                    const geom::TwoScrewCylindroid& c, double reach,
-                                    const FigurePalette& palette = {});
+raytrace::Figure joint_axes_and_screws_figure(const geom::BennettPose& pose,
+                                              const geom::TwoScrewCylindroid& c, double reach,
+                                              const FigurePalette& palette = {});
 
 // Figs. 6.2, 6.4: the Bennett linkage — the caller's `links` (posed at `pose`), the joint axes
 // and the links' common normals.
-Figure bennett_linkage_figure(const geom::BennettPose& pose, std::vector<core::Part> links,
-                              const geom::TwoScrewCylindroid& c, double reach,
-                              const FigurePalette& palette = {});
+raytrace::Figure bennett_linkage_figure(const geom::BennettPose& pose, std::vector<core::Part> links,
+                                        const geom::TwoScrewCylindroid& c, double reach,
+                                        const FigurePalette& palette = {});
 
 // Figs. 6.3, 6.5: the cylindroid generated by the Bennett linkage — `surface` with the joint axes
 // of `pose` and the screws S12, S13 on it, and the mechanism's `links` when not empty (6.5).
-Figure linkage_cylindroid_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
-                                 core::TriangleMesh surface, std::vector<core::Part> links,
-                                 double reach, const FigurePalette& palette = {});
+raytrace::Figure linkage_cylindroid_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
+                                           core::TriangleMesh surface, std::vector<core::Part> links,
+                                           double reach, const FigurePalette& palette = {});
 
-}  // namespace screwmesh::raytrace
+}  // namespace screwmesh::figures

@@ -1,26 +1,22 @@
-// The papers' figures as presets.
-#include "screwmesh/raytrace/paper_figures.h"
+// Ramahi-Tokad's Example 1 and Figure 2.
+#include "screwmesh/figures/ramahi_tokad_figures.h"
+
+#include <algorithm>
+
+#include "screwmesh/figures/cylindroid_view.h"
 #include "screwmesh/geom/vec.h"
 
-namespace screwmesh::raytrace {
-
-// From between the axes and a little above them, both axes and the surface's fold read at once.
-View cylindroid_view(const Vec3& nodal, const Vec3& axis_first, const Vec3& axis_second,
-                     double elevation_deg) {
-  const double az = 35.0 * M_PI / 180.0, el = elevation_deg * M_PI / 180.0;
-  const Vec3 across = std::cos(az) * axis_first + std::sin(az) * axis_second;
-  return View::from(std::cos(el) * across + std::sin(el) * nodal, nodal);
-}
+namespace screwmesh::figures {
 
 geom::FiniteScrewCylindroid ramahi_tokad_example1() {
   return geom::FiniteScrewCylindroid(Vec3(0, 0.86602, 0.5), Vec3(8, 1.73205, 1),
                                      Vec3(0, -0.86602, 0.5), Vec3(-8, -3.4641, 2));
 }
 
-Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, core::TriangleMesh surface,
-                            const FscRanges& ranges, int generators,
-                            const FigurePalette& palette) {
-  Figure f;
+raytrace::Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, core::TriangleMesh surface,
+                                      const FscRanges& ranges, int generators,
+                                      const FigurePalette& palette) {
+  raytrace::Figure f;
   f.name = "ramahi-tokad-fig2";
   if (!surface.empty()) f.parts.push_back({"cylindroid-fsc", std::move(surface), palette.surface});
   // Tube radii relative to the figure: thin generators, bolder axes.
@@ -45,4 +41,4 @@ Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, core::Triangle
   return f;
 }
 
-}  // namespace screwmesh::raytrace
+}  // namespace screwmesh::figures

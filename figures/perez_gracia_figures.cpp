@@ -1,12 +1,17 @@
 // Perez Gracia's figures as presets: which lines each draws, and from where it is seen.
-#include "screwmesh/raytrace/perez_gracia_figures.h"
+#include "screwmesh/figures/perez_gracia_figures.h"
 
 #include <algorithm>
 
-#include "screwmesh/geom/finite_screw.h"
 #include "screwmesh/core/part.h"
+#include "screwmesh/figures/cylindroid_view.h"
+#include "screwmesh/geom/finite_screw.h"
 
-namespace screwmesh::raytrace {
+namespace screwmesh::figures {
+
+using raytrace::Figure;
+using raytrace::Polyline;
+using raytrace::View;
 
 namespace {
 
@@ -163,4 +168,4 @@ Figure linkage_cylindroid_figure(const geom::BennettPose& pose, const geom::TwoS
   return f;
 }
 
-}  // namespace screwmesh::raytrace
+}  // namespace screwmesh::figures

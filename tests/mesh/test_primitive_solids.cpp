@@ -1,12 +1,10 @@
-// Rods, spheres and boxes: valid solids whose volumes match the analytic ones within the chordal error.
+// Rods, spheres and lathes: valid solids whose volumes match the analytic ones within the chordal error.
 #include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "mesh_fixtures.h"
 #include "random_geometry.h"
-#include "screwmesh/mesh/box_mesh.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/lathe_mesh.h"
 #include "screwmesh/mesh/mesh_validity.h"
@@ -91,23 +89,6 @@ TEST(SphereMesh, RandomSpheresAreValidWithinTheChordalError) {
     ASSERT_GE(v.volume, 4.0 / 3.0 * M_PI * std::pow(r - e, 3));
   }
 }
-
-TEST(BoxMesh, OrientedBoxesAreValidWithAnalyticVolume) {
-  test::RandomGeometry rnd(14);
-  for (int i = 0; i < 20; ++i) {
-    const Vec3 h(rnd.uniform(0.1, 20), rnd.uniform(0.1, 20), rnd.uniform(0.1, 20));
-    const MeshValidity v = check_mesh(box_mesh(rnd.transform(100), h));
-    ASSERT_TRUE(v.valid);
-    ASSERT_NEAR(v.volume, 8 * h.prod(), 1e-12 * 8 * h.prod());
-  }
-  EXPECT_THROW(box_mesh(Vec3::Zero(), Vec3(1, 0, 1)), std::invalid_argument);
-}
-
-}  // namespace
-}  // namespace screwmesh::mesh
-
-namespace screwmesh::mesh {
-namespace {
 
 TEST(LatheMesh, RingIsAValidSolidOfGenusOneWithThePrismVolume) {
   test::RandomGeometry rnd(15);

@@ -54,7 +54,6 @@ Figure bench_figure(int width, int height) {
   f.options.height = height;
   f.options.samples_per_pixel = 4;
   f.options.threads = 2;
-  f.options.progress = false;
   return f;
 }
 

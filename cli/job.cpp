@@ -74,7 +74,7 @@ json export_stage(const RunSpec& spec, const Model& model, const fs::path& root)
   const auto formats = formats_of(spec);
   export_::AtomicOutput out;
   json rows = json::array();
-  for (const auto& w : export_::write_part_files(model.parts, root, formats, out))
+  for (const auto& w : export_::write_part_files(model.parts, root, formats, "", out))
     rows.push_back(output_row(root, w.path, w.part, w.format, w.triangles));
   if (!model.assembly.empty()) {
     for (const export_::MeshFormat f : formats) {
@@ -112,7 +112,6 @@ raytrace::Figure styled(raytrace::Figure fig, const FigureSpec& f) {
   fig.options.height = f.height;
   fig.options.samples_per_pixel = f.samples;
   fig.options.background = f.transparent ? raytrace::Background::transparent : raytrace::Background::white;
-  fig.options.progress = false;  // the run's own bar counts figures
   return fig;
 }
 

@@ -7,7 +7,7 @@ namespace screwmesh::cli {
 
 RunProgress::RunProgress(std::size_t jobs, bool enabled)
     : done_(jobs), bar_("run", enabled, [this] {
-        return raytrace::Progress{fraction(), std::to_string(finished()) + "/" + std::to_string(done_.size()) + " jobs"};
+        return Progress{fraction(), std::to_string(finished()) + "/" + std::to_string(done_.size()) + " jobs"};
       }) {
   for (auto& d : done_) d.store(0.0);
 }

@@ -1,12 +1,12 @@
 #pragma once
-// RunProgress: the progress bar (raytrace::ProgressBar) of `screwmesh run` and its batches
+// RunProgress: the progress bar (ProgressBar) of `screwmesh run` and its batches
 // (issue 8). Jobs report the fraction of their own steps done; the bar shows the mean and the
 // count of finished jobs.
 #include <atomic>
 #include <cstddef>
 #include <vector>
 
-#include "screwmesh/raytrace/progress_bar.h"
+#include "progress_bar.h"
 
 namespace screwmesh::cli {
 
@@ -24,7 +24,7 @@ class RunProgress {
 
  private:
   std::vector<std::atomic<double>> done_;
-  raytrace::ProgressBar bar_;  // after done_: its last line, drawn when it goes, reads done_
+  ProgressBar bar_;  // after done_: its last line, drawn when it goes, reads done_
 };
 
 }  // namespace screwmesh::cli

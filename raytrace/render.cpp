@@ -17,7 +17,6 @@
 #include "integrator.h"
 #include "ray_log.h"
 #include "screwmesh/core/input_error.h"
-#include "screwmesh/raytrace/progress_bar.h"
 
 namespace screwmesh::raytrace {
 
@@ -94,6 +93,8 @@ void trace_block(const RenderJob& job, Tracer<W>& tracer, int bx, int by, TileFi
   }
 }
 
+// The tile [x0, x1) × [y0, y1) of the image: its pixel blocks traced and shaded, its lines
+// found, resolved into the image; its rays added to the job's counts (and to the ray log).
 template <int W>
 void render_tile(RenderJob& job, int x0, int y0, int x1, int y1, Image& image) {
   DenormalsOff ftz;
@@ -115,24 +116,23 @@ void render_tile(RenderJob& job, int x0, int y0, int x1, int y1, Image& image) {
   }
 }
 
+// Every tile of the image, in parallel on the options' threads, each one reported done to
+// options.progress.
 template <int W>
 void render_tiles(RenderJob& job, Image& image) {
   const int width = job.options.width, height = job.options.height, t = TileFilm::kSize;
   const int tiles_x = (width + t - 1) / t, tiles = tiles_x * ((height + t - 1) / t);
   std::atomic<int> tiles_done{0};
-  ProgressBar progress("rendering", job.options.progress,
-                       [&] { return Progress{double(tiles_done) / tiles, ""}; });
+  const auto render_range = [&](const tbb::blocked_range<int>& r) {
+    for (int k = r.begin(); k < r.end(); ++k) {
+      const int x0 = (k % tiles_x) * t, y0 = (k / tiles_x) * t;
+      render_tile<W>(job, x0, y0, std::min(x0 + t, width), std::min(y0 + t, height), image);
+      const int done = ++tiles_done;
+      if (job.options.progress) job.options.progress(double(done) / tiles);
+    }
+  };
   tbb::task_arena arena(job.options.threads > 0 ? job.options.threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), [&](const tbb::blocked_range<int>& r) {
-      for (int k = r.begin(); k < r.end(); ++k) {
-        const int x0 = (k % tiles_x) * t, y0 = (k / tiles_x) * t;
-        render_tile<W>(job, x0, y0, std::min(x0 + t, width), std::min(y0 + t, height), image);
-        ++tiles_done;
-        progress.tick();
-      }
-    });
-  });
+  arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), render_range); });
 }
 
 }  // namespace

@@ -52,7 +52,6 @@ RenderOptions small(int w, int h) {
   o.width = w;
   o.height = h;
   o.threads = 2;
-  o.progress = false;
   return o;
 }
 

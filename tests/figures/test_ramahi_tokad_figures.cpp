@@ -49,7 +49,6 @@ TEST(PaperFigures, RamahiTokadFigure2DrawsTheNodalLineAndPrincipalAxes) {
   f.options.width = 64;
   f.options.height = 48;
   f.options.threads = 2;
-  f.options.progress = false;
   const Camera cam = frame_figure(f);
   const Image img = render_figure(f);
   EXPECT_EQ(img.at(0, 0)[0], 255);

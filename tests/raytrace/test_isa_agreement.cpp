@@ -56,7 +56,7 @@ Shot shoot(const std::string& isa) {
   const Camera cam = frame_camera(scene.framing_points(), View::isometric(), Projection::perspective,
                                   kW, kH, 0.05);
   RenderOptions o;
-  o.width = kW, o.height = kH, o.samples_per_pixel = 4, o.progress = false;
+  o.width = kW, o.height = kH, o.samples_per_pixel = 4;
   Shot s;
   RenderStats stats;
   s.lit = render(scene, cam, o, &stats);

@@ -3,7 +3,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <mutex>
+#include <vector>
 
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/raytrace/figure.h"
@@ -27,7 +30,6 @@ RenderOptions small_options() {
   o.height = kH;
   o.samples_per_pixel = 4;
   o.threads = 2;
-  o.progress = false;
   return o;
 }
 
@@ -129,6 +131,27 @@ TEST(Render, SameSeedSameImageWhateverTheThreads) {
   o.threads = 2;
   o.seed = 2;
   EXPECT_FALSE(render(s.scene, s.camera, o) == a);
+}
+
+// The listener hears the fraction done once a tile (from whichever thread finished it): sorted,
+// the n fractions heard are 1/n, 2/n … 1. Listening changes no pixel.
+TEST(Render, ProgressHearsEveryTileOnceAndLeavesTheImageAlone) {
+  const Scene scene = red_sphere();
+  const Camera cam = frame_camera(scene.framing_points(), View::isometric(),
+                                  Projection::perspective, kW, kH, 0.2);
+  RenderOptions o = small_options();
+  const Image unheard = render(scene, cam, o);
+  std::mutex mutex;
+  std::vector<double> heard;
+  o.progress = [&](double fraction) {
+    std::lock_guard lock(mutex);
+    heard.push_back(fraction);
+  };
+  EXPECT_TRUE(render(scene, cam, o) == unheard);
+  ASSERT_GT(heard.size(), 1u);
+  std::sort(heard.begin(), heard.end());
+  const double n = double(heard.size());
+  for (std::size_t k = 0; k < heard.size(); ++k) EXPECT_DOUBLE_EQ(heard[k], double(k + 1) / n) << k;
 }
 
 TEST(Render, TransparentBackgroundHasZeroAlphaWhereNothingIs) {

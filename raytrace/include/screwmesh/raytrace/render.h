@@ -3,6 +3,7 @@
 // camera sample shaded by the technical-figure integrator (soft key light with shadows, ambient
 // occlusion, per-part colours), silhouette and crease lines, resolved into an 8-bit image.
 #include <cstdint>
+#include <functional>
 
 #include "screwmesh/raytrace/camera.h"
 #include "screwmesh/raytrace/image.h"
@@ -35,7 +36,11 @@ struct RenderOptions {
   double crease_angle_deg = 50.0;
   Vec3 line_color = Vec3(0.08, 0.08, 0.08);  // linear RGB
 
-  bool progress = true;  // a bar on stderr when stderr is a terminal and the render takes > 1 s
+  // Hears the fraction of the image done (0…1) after every tile, on the render's worker
+  // threads, possibly two at once and not necessarily in order: it must be thread-safe and
+  // quick. 1 comes from the last tile done. Empty: nobody listens. The engine draws nothing
+  // itself; a caller that wants a progress bar draws it from here.
+  std::function<void(double fraction)> progress;
   RayLog* ray_log = nullptr;
 };
 

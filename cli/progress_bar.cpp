@@ -1,11 +1,13 @@
-#include "screwmesh/raytrace/progress_bar.h"
+// ProgressBar: a line on stderr, redrawn in place (carriage return), only on a terminal and
+// only once the work has lasted a second.
+#include "progress_bar.h"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 
-namespace screwmesh::raytrace {
+namespace screwmesh::cli {
 
 ProgressBar::ProgressBar(std::string label, bool wanted, std::function<Progress()> state)
     : label_(std::move(label)), state_(std::move(state)), enabled_(wanted && ::isatty(STDERR_FILENO)),
@@ -43,4 +45,4 @@ void ProgressBar::draw() {
   drawn_ = true;
 }
 
-}  // namespace screwmesh::raytrace
+}  // namespace screwmesh::cli

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "screwmesh/raytrace/progress_bar.h"
+#include "progress_bar.h"
 
-namespace screwmesh::raytrace {
+namespace screwmesh::cli {
 namespace {
 
 TEST(ProgressBar, NeverDrawsWhenUnwantedOrOffATerminal) {
@@ -29,4 +29,4 @@ TEST(ProgressBar, NeverDrawsWhenUnwantedOrOffATerminal) {
 }
 
 }  // namespace
-}  // namespace screwmesh::raytrace
+}  // namespace screwmesh::cli

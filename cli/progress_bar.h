@@ -1,14 +1,14 @@
 #pragma once
 // ProgressBar: one line on stderr, "screwmesh: LABEL [####....]  NN%  DETAIL  T s", for work
-// that may take long (a render, a run). Drawn only when stderr is a terminal and only once the
-// work has taken more than a second, then at most every 100 ms, so that scripts and quick runs
-// stay quiet. The renderer counts tiles with it; `screwmesh run` averages its jobs' fractions.
+// that may take long (`screwmesh run` and its batches, see RunProgress). Drawn only when stderr
+// is a terminal and only once the work has taken more than a second, then at most every 100 ms,
+// so that scripts and quick runs stay quiet.
 #include <chrono>
 #include <functional>
 #include <mutex>
 #include <string>
 
-namespace screwmesh::raytrace {
+namespace screwmesh::cli {
 
 // What a bar shows: the fraction done (0…1, clamped) and a short detail ("2/4 jobs") or "".
 struct Progress {
@@ -40,4 +40,4 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
-}  // namespace screwmesh::raytrace
+}  // namespace screwmesh::cli

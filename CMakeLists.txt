@@ -23,10 +23,10 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
 # Data flows one way: core -> geom (kinematics, then meshing in geom/mesh) -> export,
-# raytrace -> figures -> cli.
+# raytrace -> figures -> pipeline -> cli.
 add_subdirectory(core)
 add_subdirectory(geom)
-foreach(module export raytrace figures)
+foreach(module export raytrace figures pipeline)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

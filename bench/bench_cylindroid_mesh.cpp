@@ -6,7 +6,6 @@
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 #include "screwmesh/mesh/conoid_solid.h"
-#include "screwmesh/mesh/ruled_surface_wrap.h"
 
 namespace {
 
@@ -45,18 +44,5 @@ void BM_CylindroidSolid(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(triangles);
 }
 BENCHMARK(BM_CylindroidSolid)->Arg(20)->Arg(10)->Unit(benchmark::kSecond)->Iterations(3);
-
-// The alpha-wrap alternative on the same surface (thickness 2 mm); arg = alpha in 0.1 mm.
-void BM_CylindroidAlphaWrap(benchmark::State& state) {
-  const mesh::RuledSurface s = mesh::cylindroid_surface({}, example1_A, -pi / 2, pi / 2, -60.0, 60.0);
-  std::size_t triangles = 0;
-  for (auto _ : state) {
-    const core::TriangleMesh m = mesh::ruled_surface_wrap(s, 2.0, 0.05, static_cast<double>(state.range(0)) * 0.1);
-    triangles = m.triangle_count();
-    benchmark::DoNotOptimize(m.vertices.data());
-  }
-  state.counters["triangles"] = static_cast<double>(triangles);
-}
-BENCHMARK(BM_CylindroidAlphaWrap)->Arg(40)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -15,7 +15,7 @@ target_compile_definitions(screwmesh PRIVATE SCREWMESH_VERSION="${PROJECT_VERSIO
 target_link_libraries(screwmesh PRIVATE screwmesh_cli CLI11::CLI11 screwmesh_warnings)
 
 # The optional modules, once they exist, are reachable from the subcommands.
-foreach(module mesh export raytrace figures)
+foreach(module mesh export raytrace figures pipeline)
   if(TARGET screwmesh_${module})
     target_link_libraries(screwmesh_cli PUBLIC screwmesh_${module})
   endif()

@@ -5,6 +5,7 @@
 // the design-equation residuals per dyad, the Bennett linkage, the cylindroid's principal frame.
 #include "json_command.h"
 #include "screwmesh/geom/rr_synthesis.h"
+#include "read_task.h"
 #include "subcommands.h"
 
 namespace screwmesh::cli {
@@ -56,31 +57,29 @@ json bennett_json(const geom::BennettDimensions& b) {
 
 }  // namespace
 
-geom::RRSynthesis synthesize_task(const json& in) {
+namespace {
+
+// The synthesis of a {"positions"} or {"relative_screws"} input.
+geom::RRSynthesis synthesize_input(const json& in) {
   check_keys(in, "", {"positions", "relative_screws", "description"});
   if (in.contains("description") && !in["description"].is_string())
     throw core::InputError("description", "expected a string");
   const bool positions = in.contains("positions"), screws = in.contains("relative_screws");
   if (positions && screws)
     throw core::InputError("relative_screws", "give \"positions\" or \"relative_screws\", not both");
-  if (positions) {
-    const json& p = in["positions"];
-    if (!p.is_array() || p.size() != 3) throw core::InputError("positions", "expected an array of 3 transforms");
-    std::array<geom::RigidTransform, 3> t;
-    for (std::size_t i = 0; i < 3; ++i) t[i] = read_transform(p[i], index_path("positions", i));
-    return geom::synthesize_rr(t, "positions");
+  if (!positions && !screws) throw core::InputError("input", "missing: give \"positions\" or \"relative_screws\"");
+  try {
+    if (positions) return geom::synthesize_rr(read_positions(in["positions"], "positions").positions);
+    const pipeline::RelativeScrewsTask t = read_relative_screws(in["relative_screws"], "relative_screws");
+    return geom::synthesize_rr(t.s12, t.s13);
+  } catch (const core::InputError& e) {
+    throw rerooted(e, "", "");
   }
-  if (screws) {
-    const json& s = in["relative_screws"];
-    if (!s.is_array() || s.size() != 2)
-      throw core::InputError("relative_screws", "expected an array of 2 displacements (S12, S13)");
-    return geom::synthesize_rr(read_displacement(s[0], "relative_screws[0]"),
-                               read_displacement(s[1], "relative_screws[1]"), "relative_screws");
-  }
-  throw core::InputError("input", "missing: give \"positions\" or \"relative_screws\"");
 }
 
-json compute_synth(const json& in) { return synthesis_json(synthesize_task(in)); }
+}  // namespace
+
+json compute_synth(const json& in) { return synthesis_json(synthesize_input(in)); }
 
 json synthesis_json(const geom::RRSynthesis& r) {
   json out;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "read_task.h"
 #include "subcommands.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
 
@@ -55,22 +56,22 @@ json generator_json(const geom::FiniteScrewCylindroid& f, double alpha) {
 }
 }  // namespace
 
-geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::string& p, double scale) {
-  check_keys(ld, p, {"g1", "v1", "g2", "v2"});
-  // in order, so that the first bad field is the one named
-  const geom::Vec3 g1 = read_unit_vec3(require(ld, p, "g1"), child_path(p, "g1"));
-  const geom::Vec3 v1 = read_vec3(require(ld, p, "v1"), child_path(p, "v1"));
-  const geom::Vec3 g2 = read_unit_vec3(require(ld, p, "g2"), child_path(p, "g2"));
-  const geom::Vec3 v2 = read_vec3(require(ld, p, "v2"), child_path(p, "v2"));
-  return geom::FiniteScrewCylindroid(g1, scale * v1, g2, scale * v2, p);
-}
-
 json compute_cylindroid_of_line_displacement(const json& in) {
   check_keys(in, "", {"line_displacement", "alphas", "samples", "combine"});
-  const geom::FiniteScrewCylindroid f =
-      read_line_displacement(require(in, "", "line_displacement"), "line_displacement");
-  const std::vector<double> alphas = requested_alphas(in);
+  const pipeline::LineDisplacementTask t = read_line_displacement(require(in, "", "line_displacement"), "line_displacement");
+  const geom::FiniteScrewCylindroid f = [&] {
+    try {
+      return geom::FiniteScrewCylindroid(t.g1, t.v1, t.g2, t.v2);
+    } catch (const core::InputError& e) {
+      throw rerooted(e, "line_displacement", "");
+    }
+  }();
+  json out = finite_screw_cylindroid_json(f, requested_alphas(in));
+  if (in.contains("combine")) out["combination"] = combine_generators_json(f, in["combine"], "combine");
+  return out;
+}
 
+json finite_screw_cylindroid_json(const geom::FiniteScrewCylindroid& f, const std::vector<double>& alphas) {
   json out;
   const bool pencil = !(f.half_length() > 0.0);
   out["kind"] = pencil ? "pencil" : "cylindroid";
@@ -100,7 +101,6 @@ json compute_cylindroid_of_line_displacement(const json& in) {
     for (double a : alphas) gens.push_back(generator_json(f, a));
     out["generators"] = std::move(gens);
   }
-  if (in.contains("combine")) out["combination"] = combine_generators_json(f, in["combine"], "combine");
   return out;
 }
 

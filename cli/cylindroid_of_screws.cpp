@@ -2,6 +2,7 @@
 // ch. 3), its principal axes and principal frame.
 #include <cmath>
 
+#include "read_task.h"
 #include "subcommands.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 
@@ -22,12 +23,12 @@ int read_samples(const json& in) {
 
 json compute_cylindroid_of_screws(const json& in) {
   check_keys(in, "", {"screws", "samples"});
-  const json& js = in["screws"];
-  if (!js.is_array() || js.size() != 2) throw core::InputError("screws", "expected an array of two screws");
-  const geom::Screw a = read_screw(js[0], "screws[0]");  // in order, so the first bad one is named
-  const geom::Screw b = read_screw(js[1], "screws[1]");
-  const auto c = geom::TwoScrewCylindroid::from_screws(a, b, "screws");
-  const int samples = read_samples(in);
+  const pipeline::ScrewsTask t = read_screws(in["screws"], "screws");
+  const auto c = geom::TwoScrewCylindroid::from_screws(t.screws[0], t.screws[1]);  // names screws[i] itself
+  return two_screw_cylindroid_json(c, read_samples(in));
+}
+
+json two_screw_cylindroid_json(const geom::TwoScrewCylindroid& c, int samples) {
   json out;
   out["kind"] = c.kind == geom::CylindroidKind::pencil ? "pencil" : "cylindroid";
   out["nodal_line"] = {{"point", to_json(c.centre())}, {"direction", to_json(c.nodal_direction())}};

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "run_spec.h"
+#include "screwmesh/pipeline/job.h"
 
 namespace screwmesh::cli {
 
@@ -18,7 +19,7 @@ struct JobOutcome {
 };
 
 // The fraction (0…1) of a job's steps done — geometry, export, then each figure.
-using JobProgress = std::function<void(double)>;
+using JobProgress = pipeline::JobProgress;
 
 // Runs spec_path into out_dir (made if missing; the run's staging, OutputFolder commits it);
 // never throws (failures are in the outcome, whose `out` is out_dir). progress, when set, hears

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "screwmesh/core/input_error.h"
@@ -24,8 +26,30 @@ std::string index_path(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
+namespace {
+// Arguments the library names otherwise than the contract's JSON keys: the relative screws of
+// synthesize_rr, and the matrix of RigidTransform::from_matrix_checked (the value itself).
+constexpr std::pair<std::string_view, std::string_view> kLibraryNames[] = {
+    {"s12", "relative_screws[0]"}, {"s13", "relative_screws[1]"}, {"m", ""}};
+
+// field with its first component (up to '.' or '[') put in the contract's words.
+std::string contract_name(const std::string& field) {
+  const std::size_t end = std::min(field.find('.'), field.find('['));
+  const std::string_view head = std::string_view(field).substr(0, end);
+  for (const auto& [library, contract] : kLibraryNames)
+    if (head == library) {
+      std::string rest = end == std::string::npos ? "" : field.substr(end);
+      if (contract.empty() && !rest.empty() && rest[0] == '.') rest.erase(0, 1);
+      return std::string(contract) + rest;
+    }
+  return field;
+}
+}  // namespace
+
 InputError rerooted(const InputError& e, const std::string& parent, const std::string& unnamed) {
-  return InputError(child_path(parent, e.field_path.empty() ? unnamed : e.field_path), e.reason);
+  const std::string field = contract_name(e.field_path.empty() ? unnamed : e.field_path);
+  if (field.empty()) return InputError(parent, e.reason);
+  return InputError(field[0] == '[' ? parent + field : child_path(parent, field), e.reason);
 }
 
 json parse_json(const std::string& text, const std::string& source) {
@@ -134,7 +158,11 @@ geom::RigidTransform read_transform(const json& j, const std::string& path) {
     if (!j[r].is_array() || j[r].size() != 4) throw InputError(rp, "expected a row of 4 numbers");
     for (std::size_t c = 0; c < 4; ++c) m(r, c) = read_number(j[r][c], index_path(rp, c));
   }
-  return geom::RigidTransform::from_matrix_checked(m, path, kUnitTolerance);
+  try {
+    return geom::RigidTransform::from_matrix_checked(m, kUnitTolerance);
+  } catch (const InputError& e) {
+    throw rerooted(e, path, "");
+  }
 }
 
 geom::Line read_line(const json& j, const std::string& path) {

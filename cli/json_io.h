@@ -24,7 +24,9 @@ std::string index_path(const std::string& path, std::size_t i);
 
 // e re-rooted under `parent`, for an error thrown by code that reads a sub-object: its field
 // ("mu") becomes child_path(parent, field) ("combine.mu"); one that names no field gets
-// child_path(parent, unnamed). The reason is kept.
+// child_path(parent, unnamed). The one place where the library's argument names become JSON
+// paths: arguments named otherwise than the contract's keys ("s13" of synthesize_rr) are renamed
+// ("relative_screws[1]"). The reason is kept.
 core::InputError rerooted(const core::InputError& e, const std::string& parent, const std::string& unnamed);
 
 // Parses text as JSON; a syntax error names source and byte offset.

@@ -3,29 +3,25 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "read_task.h"
 #include "screwmesh/core/input_error.h"
 
 namespace screwmesh::cli {
 
 using core::InputError;
 
-const std::vector<std::string>& task_kinds() {
-  static const std::vector<std::string> kinds = {"positions", "relative_screws", "line_displacement",
-                                                 "screws", "bennett"};
-  return kinds;
-}
-
-std::vector<std::string> default_solids(const std::string& task_kind) {
-  if (task_kind == "line_displacement" || task_kind == "screws") return {"cylindroid", "cylindroid-strings"};
-  return {"cylindroid", "tetrahedron", "links", "assembly"};
-}
-
 namespace {
 
-const std::vector<std::string> kSolids = {"cylindroid", "cylindroid-strings", "tetrahedron",
-                                          "tetrahedron-frame", "links", "assembly"};
-const std::vector<std::string> kFormats = {"stl", "stl-ascii", "obj", "ply", "glb", "3mf"};
-const std::vector<std::string> kViews = {"isometric", "front", "top", "side"};
+// The names of a registry, as the spec spells them.
+template <class Range, class Name>
+std::vector<std::string> names_of(const Range& r, Name name) {
+  std::vector<std::string> out;
+  for (const auto& x : r) out.emplace_back(name(x));
+  return out;
+}
+const std::vector<std::string> kTaskKinds = names_of(pipeline::task_kinds(), [](const auto& k) { return k.name; });
+const std::vector<std::string> kSolids = names_of(pipeline::solid_names(), [](std::string_view n) { return n; });
+const std::vector<std::string> kFormats = names_of(export_::all_formats(), export_::format_name);
 
 std::string one_of(const json& j, const std::string& path, const std::vector<std::string>& allowed) {
   if (!j.is_string()) throw InputError(path, "expected a string");
@@ -58,9 +54,9 @@ int pixels(const json& j, const std::string& path) {
   return static_cast<int>(x);
 }
 
-FigureSpec parse_figure(const json& j, const std::string& path, std::size_t index) {
+pipeline::FigureRequest parse_figure(const json& j, const std::string& path, std::size_t index) {
   check_keys(j, path, {"name", "preset", "view", "width", "height", "samples", "transparent", "frames"});
-  FigureSpec f;
+  pipeline::FigureRequest f;
   const json& preset = require(j, path, "preset");
   if (!preset.is_string() || preset.get<std::string>().empty())
     throw InputError(child_path(path, "preset"), "expected a preset name");
@@ -72,7 +68,7 @@ FigureSpec parse_figure(const json& j, const std::string& path, std::size_t inde
   }
   if (f.name.empty() || f.name[0] == '.' || f.name.find_first_of("/\\") != std::string::npos)
     throw InputError(child_path(path, "name"), "must be a plain file stem");
-  if (j.contains("view")) f.view = one_of(j["view"], child_path(path, "view"), kViews);
+  if (j.contains("view")) f.view = raytrace::View::named(one_of(j["view"], child_path(path, "view"), raytrace::View::names()));
   if (j.contains("width")) f.width = pixels(j["width"], child_path(path, "width"));
   if (j.contains("height")) f.height = pixels(j["height"], child_path(path, "height"));
   if (j.contains("samples")) {
@@ -96,10 +92,10 @@ FigureSpec parse_figure(const json& j, const std::string& path, std::size_t inde
 // its figures): about 2 billion rays, a few minutes on two cores (docs/spec.md, "Limits").
 constexpr double kMaxPixelSamples = 1073741824.0;  // 2^30
 
-void require_bounded_rendering(const std::vector<FigureSpec>& figures) {
+void require_bounded_rendering(const std::vector<pipeline::FigureRequest>& figures) {
   double total = 0.0;
   for (std::size_t i = 0; i < figures.size(); ++i) {
-    const FigureSpec& f = figures[i];
+    const pipeline::FigureRequest& f = figures[i];
     total += double(f.width) * f.height * f.samples * std::max(f.frames, 1);
     if (total > kMaxPixelSamples) {
       char text[200];
@@ -112,37 +108,73 @@ void require_bounded_rendering(const std::vector<FigureSpec>& figures) {
   }
 }
 
+// The formats the spec names (or the default four), as the export module knows them.
+std::vector<export_::MeshFormat> formats_of(const json& j) {
+  const std::vector<std::string> names = j.contains("formats") ? list_of(j["formats"], "formats", kFormats)
+                                                               : std::vector<std::string>{"stl", "3mf", "glb", "obj"};
+  std::vector<export_::MeshFormat> out;
+  for (const std::string& n : names) out.push_back(*export_::parse_format(n));
+  return out;
+}
+
+// The options of the model, with their defaults (docs/spec.md).
+pipeline::ModelOptions model_options(const json& j, const std::string& task_kind) {
+  pipeline::ModelOptions o;
+  if (j.contains("description")) {
+    if (!j["description"].is_string()) throw InputError("description", "expected a string");
+    o.description = j["description"].get<std::string>();
+  }
+  if (j.contains("solids")) {
+    o.solids = list_of(j["solids"], "solids", kSolids);
+  } else {
+    const auto& kinds = pipeline::task_kinds();
+    const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const auto& k) { return k.name == task_kind; });
+    o.solids = names_of(kind->default_solids, [](std::string_view n) { return n; });
+  }
+  if (j.contains("scale_mm")) o.scale_mm = positive(j["scale_mm"], "scale_mm");
+  if (j.contains("thickness_mm")) o.thickness_mm = positive(j["thickness_mm"], "thickness_mm");
+  if (j.contains("clearance_mm")) o.clearance_mm = positive(j["clearance_mm"], "clearance_mm");
+  if (j.contains("chordal_error_mm")) o.chordal_error_mm = positive(j["chordal_error_mm"], "chordal_error_mm");
+  if (j.contains("assembly_angle_deg")) o.assembly_angle_deg = read_number(j["assembly_angle_deg"], "assembly_angle_deg");
+  return o;
+}
+
 }  // namespace
 
 RunSpec parse_run_spec(const json& j) {
   check_keys(j, "", {"description", "task", "solids", "formats", "figures", "scale_mm", "thickness_mm",
                      "clearance_mm", "chordal_error_mm", "assembly_angle_deg"});
   RunSpec s;
-  if (j.contains("description")) {
-    if (!j["description"].is_string()) throw InputError("description", "expected a string");
-    s.description = j["description"].get<std::string>();
-  }
   const json& task = require(j, "", "task");
-  if (!task.is_object() || task.size() != 1)
-    throw InputError("task", "expected an object with exactly one of positions, relative_screws, "
-                             "line_displacement, screws, bennett");
-  s.task_kind = one_of(json(task.begin().key()), "task", task_kinds());
-  s.task = task.begin().value();
-  s.solids = j.contains("solids") ? list_of(j["solids"], "solids", kSolids) : default_solids(s.task_kind);
-  s.formats = j.contains("formats") ? list_of(j["formats"], "formats", kFormats)
-                                    : std::vector<std::string>{"stl", "3mf", "glb", "obj"};
+  if (!task.is_object() || task.size() != 1) {
+    std::string kinds;
+    for (const std::string& k : kTaskKinds) kinds += (kinds.empty() ? "" : ", ") + k;
+    throw InputError("task", "expected an object with exactly one of " + kinds);
+  }
+  s.task_kind = one_of(json(task.begin().key()), "task", kTaskKinds);
+  pipeline::Job& job = s.job;
+  job.model = model_options(j, s.task_kind);
+  job.formats = formats_of(j);
   if (j.contains("figures")) {
     const json& figs = j["figures"];
     if (!figs.is_array()) throw InputError("figures", "expected an array of figure objects");
-    for (std::size_t i = 0; i < figs.size(); ++i) s.figures.push_back(parse_figure(figs[i], index_path("figures", i), i));
-    require_bounded_rendering(s.figures);
+    for (std::size_t i = 0; i < figs.size(); ++i) job.figures.push_back(parse_figure(figs[i], index_path("figures", i), i));
+    require_bounded_rendering(job.figures);
   }
-  if (j.contains("scale_mm")) s.scale_mm = positive(j["scale_mm"], "scale_mm");
-  if (j.contains("thickness_mm")) s.thickness_mm = positive(j["thickness_mm"], "thickness_mm");
-  if (j.contains("clearance_mm")) s.clearance_mm = positive(j["clearance_mm"], "clearance_mm");
-  if (j.contains("chordal_error_mm")) s.chordal_error_mm = positive(j["chordal_error_mm"], "chordal_error_mm");
-  if (j.contains("assembly_angle_deg")) s.assembly_angle_deg = read_number(j["assembly_angle_deg"], "assembly_angle_deg");
+  const std::string task_path = child_path("task", s.task_kind);
+  job.task = read_task(s.task_kind, task.begin().value(), task_path);
   return s;
+}
+
+core::InputError at_spec_path(const core::InputError& e, const std::string& task_kind) {
+  const std::string& f = e.field_path;
+  if (f != "task" && f.rfind("task.", 0) != 0) return e;  // options and figures: named as in the spec
+  const std::string kind_path = child_path("task", task_kind);
+  if (f == "task") return core::InputError(kind_path, e.reason);
+  // A member ("g1", "s13", "positions[1]") in the contract's words; those that are the kind's key
+  // themselves ("positions[1]", "relative_screws[0]") sit right under "task".
+  const std::string member = rerooted(core::InputError(f.substr(5), e.reason), "", "").field_path;
+  return core::InputError(child_path(member.rfind(task_kind, 0) == 0 ? "task" : kind_path, member), e.reason);
 }
 
 }  // namespace screwmesh::cli

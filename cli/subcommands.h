@@ -5,6 +5,9 @@
 #include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/rr_synthesis.h"
+#include "screwmesh/geom/two_screw_cylindroid.h"
+
+#include <vector>
 
 namespace screwmesh::cli {
 
@@ -22,18 +25,19 @@ int run_cylindroid(const Invocation& inv);
 // The {"line_displacement": {g1, v1, g2, v2}} form: the finite screw cylindroid (Ramahi-Tokad);
 // optional "alphas": [deg…] or "samples": N generators.
 json compute_cylindroid_of_line_displacement(const json& in);
-// The {"g1", "v1", "g2", "v2"} object at path as a finite screw cylindroid, lengths times scale.
-geom::FiniteScrewCylindroid read_line_displacement(const json& ld, const std::string& path, double scale = 1.0);
+// The output of the {"line_displacement"} form for f, with the generators at alphas (radians).
+json finite_screw_cylindroid_json(const geom::FiniteScrewCylindroid& f, const std::vector<double>& alphas = {});
 // The "combine" option at path p: {"alphas": [deg, deg]} or {"slopes": [e1, e2]}, "mu": [μ1, μ2],
 // optional "r4" → the combined screw's slope, α, normalising factor, n, ζ⊥, λ, p, θ (eqs. 36-37).
 json combine_generators_json(const geom::FiniteScrewCylindroid& f, const json& c, const std::string& p);
 // The {"screws": [screw, screw]} form: the 2-system of two screws; optional "samples": N generators.
 json compute_cylindroid_of_screws(const json& in);
+// The output of the {"screws"} form for c, with `samples` generators (0: none).
+json two_screw_cylindroid_json(const geom::TwoScrewCylindroid& c, int samples = 0);
 // screwmesh synth: {"positions": [transform ×3]} or {"relative_screws": [displacement ×2]} → the
 // two RR dyads, their Bennett linkage and the proof (cmd_synth.cpp).
 json compute_synth(const json& in);
-// The synthesis of a {"positions"} or {"relative_screws"} input, and its JSON (compute_synth).
-geom::RRSynthesis synthesize_task(const json& in);
+// The JSON of a synthesis (compute_synth's output).
 json synthesis_json(const geom::RRSynthesis& r);
 int run_synth(const Invocation& inv);
 

@@ -22,27 +22,23 @@ std::string file_name(const std::string& stem, MeshFormat f) {
 }
 
 std::vector<WrittenFile> write_part_files(std::span<const core::Part> parts, const std::filesystem::path& dir,
-                                          std::span<const MeshFormat> formats, const std::string& assembly_name,
-                                          AtomicOutput& out) {
+                                          std::span<const MeshFormat> formats, AtomicOutput& out) {
   struct Job {
-    std::span<const core::Part> scene;
+    const core::Part* part;
     WrittenFile file;
   };
   std::vector<Job> jobs;
   std::set<std::string> names;
-  for (const MeshFormat f : formats) {
-    const auto add = [&](std::span<const core::Part> scene, const std::string& name) {
-      const std::string file = file_name(name, f);
+  for (const MeshFormat f : formats)
+    for (const core::Part& part : parts) {
+      const std::string file = file_name(part.name, f);
       if (!names.insert(file).second) throw ExportError((dir / file).string() + ": two outputs share this name");
-      jobs.push_back({scene, {dir / file, name, f, 0}});
-    };
-    for (const core::Part& part : parts) add(std::span(&part, 1), part.name);
-    if (!assembly_name.empty()) add(parts, assembly_name);
-  }
+      jobs.push_back({&part, {dir / file, part.name, f, 0}});
+    }
   // Every file on its own: in parallel, each to its own temporary; the list keeps its order.
   tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t i) {
     Job& j = jobs[i];
-    j.file.triangles = write_mesh(j.scene, j.file.path, j.file.format, out);
+    j.file.triangles = write_mesh(std::span(j.part, 1), j.file.path, j.file.format, out);
   });
   std::vector<WrittenFile> written;
   for (Job& j : jobs) written.push_back(std::move(j.file));

@@ -5,14 +5,11 @@
 #include <cstdio>
 
 #include "screwmesh/core/input_error.h"
+#include "screwmesh/core/short_number.h"
 
 namespace screwmesh::geom {
 
 namespace {
-
-std::string field_of(const std::string& prefix, const char* name) {
-  return prefix.empty() ? std::string(name) : prefix + "." + name;
-}
 
 Vec3 checked_direction(const Vec3& g, const std::string& field) {
   if (!g.allFinite()) throw core::InputError(field, "not a finite vector");
@@ -26,20 +23,14 @@ Vec3 checked_point(const Vec3& v, const std::string& field) {
   return v;
 }
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1e", x);
-  return buf;
-}
-
 }  // namespace
 
 FiniteScrewCylindroid::FiniteScrewCylindroid(const Vec3& g1, const Vec3& v1, const Vec3& g2,
-                                             const Vec3& v2, const std::string& prefix)
-    : g1_(checked_direction(g1, field_of(prefix, "g1"))),
-      v1_(checked_point(v1, field_of(prefix, "v1"))),
-      g2_(checked_direction(g2, field_of(prefix, "g2"))),
-      v2_(checked_point(v2, field_of(prefix, "v2"))) {
+                                             const Vec3& v2)
+    : g1_(checked_direction(g1, "g1")),
+      v1_(checked_point(v1, "v1")),
+      g2_(checked_direction(g2, "g2")),
+      v2_(checked_point(v2, "v2")) {
   // β from the half-angle pair: |g1 − g2| = 2 sin β, |g1 + g2| = 2 cos β (ERRATA 4: obtuse
   // angles between g1 and g2 are β > π/4), accurate at both ends where atan2(|g1×g2|, g1·g2)
   // loses half its digits.
@@ -52,11 +43,11 @@ FiniteScrewCylindroid::FiniteScrewCylindroid(const Vec3& g1, const Vec3& v1, con
   if (sb_ <= kParallelTolerance) {
     const double scale = std::max({1.0, v1_.norm(), v2_.norm()});
     if (w.norm() <= 1e-12 * scale)
-      throw core::InputError(field_of(prefix, "v2"),
+      throw core::InputError("v2",
                        "v2 = v1 and g2 = g1: the identity displacement, which every screw of "
                        "zero slide performs (no cylindroid)");
-    throw core::InputError(field_of(prefix, "g2"),
-                     "g2 is parallel to g1 (angle " + sci(2.0 * beta_) +
+    throw core::InputError("g2",
+                     "g2 is parallel to g1 (angle " + core::scientific(2.0 * beta_, 1) +
                          " rad): the screw axes are parallel lines (a pure translation or a "
                          "rotation about an axis parallel to g1) and the cylindroid has no nodal line");
   }

@@ -7,6 +7,7 @@
 #include "screwmesh/geom/common_normal.h"
 #include "screwmesh/geom/dyad_polish.h"
 #include "screwmesh/core/input_error.h"
+#include "screwmesh/core/short_number.h"
 #include "screwmesh/geom/three_pose_motion.h"
 
 namespace screwmesh::geom {
@@ -16,12 +17,6 @@ namespace {
 // Below these a rotation angle (radians) or a slide (relative to the task length) is zero.
 constexpr double kMinAngle = 1e-10;
 constexpr double kMinSlide = 1e-12;
-
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
 
 // The task as the solver sees it, with the words its messages use.
 struct Task {
@@ -36,7 +31,7 @@ void refuse_pairs(const Task& task, const std::array<FiniteScrew, 3>& s, double 
       throw core::InputError(task.field[k], task.pair[k] + " are the same position: three distinct positions are needed");
     if (s[k].kind == ScrewKind::translation || s[k].angle <= kMinAngle)
       throw core::InputError(task.field[k], task.pair[k] + " differ by a pure translation (rotation " +
-                                          sci(s[k].angle) + " rad): " +
+                                          core::scientific(s[k].angle) + " rad): " +
                                           (k < 2 ? "the relative screw has no axis"
                                                  : "S12 and S13 rotate about parallel axes"));
   }
@@ -91,18 +86,17 @@ RRSynthesis solve(const Task& task) {
 
   const Vec3 n = s[0].axis.cross(s[1].axis);
   if (n.norm() < TwoScrewCylindroid::kMinSinDelta)
-    throw core::InputError(task.field[1], "S12 and S13 are parallel (sin δ = " + sci(n.norm()) +
+    throw core::InputError(task.field[1], "S12 and S13 are parallel (sin δ = " + core::scientific(n.norm()) +
                                         "): their 2-system holds a pure translation and no Bennett linkage reaches the task");
   for (int k = 0; k < 3; ++k)
     if (std::abs(s[k].translation) <= kMinSlide * length)
       throw core::InputError(task.field[k], "zero slide between " + task.pair[k] + " (t = " +
-                                          sci(s[k].translation) +
+                                          core::scientific(s[k].translation) +
                                           ", a pure rotation): the dyads collapse onto its axis");
 
   out.relative_screws = {s[0], s[1]};
   out.cylindroid = TwoScrewCylindroid::from_screws({s[0].axis_line(), s[0].parkin_pitch()},
-                                                   {s[1].axis_line(), s[1].parkin_pitch()},
-                                                   task.field[0]);
+                                                   {s[1].axis_line(), s[1].parkin_pitch()});
   out.scale = std::max({length, task.d[0].translation.norm(), task.d[1].translation.norm()});
   if (!(out.scale > 0.0)) out.scale = 1.0;
 
@@ -118,13 +112,13 @@ RRSynthesis solve(const Task& task) {
   switch (motion.degeneracy) {
     case Degeneracy::none: break;
     case Degeneracy::parallel:
-      throw core::InputError(task.field[1], "S12 and S13 are parallel to rounding (" + sci(motion.degeneracy_measure) + ")");
+      throw core::InputError(task.field[1], "S12 and S13 are parallel to rounding (" + core::scientific(motion.degeneracy_measure) + ")");
     case Degeneracy::split_conic:
       throw core::InputError(task.field[0], "a relative displacement has zero slide to rounding (" +
-                                          sci(motion.degeneracy_measure) + "): the motion conic splits");
+                                          core::scientific(motion.degeneracy_measure) + "): the motion conic splits");
     case Degeneracy::double_chord:
       throw core::InputError(task.field[0], "no isolated real solution: the two dyads coincide (eigenvalue gap " +
-                                          sci(motion.degeneracy_measure) + ", a nearly planar task)");
+                                          core::scientific(motion.degeneracy_measure) + ", a nearly planar task)");
   }
 
   const RigidTransform to_principal = out.cylindroid.principal_frame.inverse();
@@ -176,8 +170,8 @@ RRSynthesis solve(const Task& task) {
 
 }  // namespace
 
-RRSynthesis synthesize_rr(const std::array<RigidTransform, 3>& p, const std::string& field) {
-  auto f = [&](int i) { return field + "[" + std::to_string(i) + "]"; };
+RRSynthesis synthesize_rr(const std::array<RigidTransform, 3>& p) {
+  auto f = [](int i) { return "positions[" + std::to_string(i) + "]"; };
   const RigidTransform p1inv = p[0].inverse();
   Task task{{p[1] * p1inv, p[2] * p1inv, p[2] * p[1].inverse()},
             {f(1), f(2), f(2)},
@@ -185,10 +179,10 @@ RRSynthesis synthesize_rr(const std::array<RigidTransform, 3>& p, const std::str
   return solve(task);
 }
 
-RRSynthesis synthesize_rr(const FiniteScrew& s12, const FiniteScrew& s13, const std::string& field) {
+RRSynthesis synthesize_rr(const FiniteScrew& s12, const FiniteScrew& s13) {
   const RigidTransform d12 = s12.to_transform(), d13 = s13.to_transform();
   Task task{{d12, d13, d13 * d12.inverse()},
-            {field + "[0]", field + "[1]", field},
+            {"s12", "s13", "s13"},
             {"positions 1 and 2", "positions 1 and 3", "positions 2 and 3"}};
   return solve(task);
 }

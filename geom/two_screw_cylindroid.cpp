@@ -1,9 +1,9 @@
 #include "screwmesh/geom/two_screw_cylindroid.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "screwmesh/core/input_error.h"
+#include "screwmesh/core/short_number.h"
 
 namespace screwmesh::geom {
 
@@ -19,39 +19,30 @@ Vec3 checked_direction(const Screw& s, const std::string& field) {
   return v / n;
 }
 
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(3);
-  s << x;
-  return s.str();
-}
-
 // Parallel axes: their 2-system holds the pure translation S_B − S_A (real parts cancel), so the
 // cylindroid has gone to infinity: no nodal line, no principal axes. Refuse, saying which case.
 [[noreturn]] void refuse_parallel(const Line& la, const Line& lb, double pa, double pb,
-                                  double sin_delta, const std::string& field) {
+                                  double sin_delta) {
   const Vec3 q = lb.point();
   const double scale = std::max({1.0, la.point().norm(), q.norm(), std::abs(pa), std::abs(pb)});
   const bool coaxial = la.distance_to(q) <= 1e-12 * scale;
-  const std::string second = field + "[1]", first = field + "[0]";
   if (coaxial && std::abs(pb - pa) <= 1e-12 * scale)
-    throw core::InputError(second, "the same screw as " + first +
-                                 " (up to sign): two multiples of one screw span a 1-system, not a cylindroid");
-  throw core::InputError(second, std::string(coaxial ? "coaxial with " : "axis parallel to ") + first +
-                               " (sin δ = " + number(sin_delta) +
+    throw core::InputError("screws[1]", "the same screw as screws[0]"
+                                        " (up to sign): two multiples of one screw span a 1-system, not a cylindroid");
+  throw core::InputError("screws[1]", std::string(coaxial ? "coaxial with " : "axis parallel to ") + "screws[0]" +
+                               " (sin δ = " + core::short_number(sin_delta) +
                                "): the 2-system holds a pure translation and has no cylindroid");
 }
 
 }  // namespace
 
-TwoScrewCylindroid TwoScrewCylindroid::from_screws(const Screw& a, const Screw& b,
-                                                   const std::string& field) {
-  const Vec3 sa = checked_direction(a, field + "[0]");
-  const Vec3 sb = checked_direction(b, field + "[1]");
+TwoScrewCylindroid TwoScrewCylindroid::from_screws(const Screw& a, const Screw& b) {
+  const Vec3 sa = checked_direction(a, "screws[0]");
+  const Vec3 sb = checked_direction(b, "screws[1]");
   const Line la = Line::from_plucker(sa, a.axis.moment), lb = Line::from_plucker(sb, b.axis.moment);
   const Vec3 n = sa.cross(sb);
   const double sin_delta = n.norm(), cos_delta = sa.dot(sb);
-  if (sin_delta < kMinSinDelta) refuse_parallel(la, lb, a.pitch, b.pitch, sin_delta, field);
+  if (sin_delta < kMinSinDelta) refuse_parallel(la, lb, a.pitch, b.pitch, sin_delta);
 
   TwoScrewCylindroid c;
   c.screw_a = {la, a.pitch};

@@ -10,12 +10,30 @@
 
 namespace screwmesh::raytrace {
 
-View View::named(const std::string& name, const std::string& field) {
-  if (name == "isometric") return isometric();
-  if (name == "front") return front();
-  if (name == "side") return side();
-  if (name == "top") return top();
-  throw core::InputError(field, "unknown view '" + name + "' (isometric, front, side, top)");
+namespace {
+struct NamedView {
+  const char* name;
+  View (*view)();
+};
+constexpr NamedView kViews[] = {{"isometric", View::isometric}, {"front", View::front}, {"top", View::top}, {"side", View::side}};
+}  // namespace
+
+const std::vector<std::string>& View::names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const NamedView& v : kViews) out.push_back(v.name);
+    return out;
+  }();
+  return names;
+}
+
+View View::named(const std::string& name) {
+  std::string list;
+  for (const NamedView& v : kViews) {
+    if (name == v.name) return v.view();
+    list += std::string(list.empty() ? "" : ", ") + v.name;
+  }
+  throw core::InputError("view", "unknown view '" + name + "' (" + list + ")");
 }
 
 View View::from(const Vec3& toward_eye, const Vec3& up) {

@@ -57,7 +57,7 @@ LinkPartDimensions size_parts(const std::array<geom::CommonNormal, 4>& normals, 
   for (int i = 0; i < 4; ++i) d.link_lengths[i] = d.scale * std::abs(normals[i].angle.du);
   const double lmax = *std::max_element(d.link_lengths.begin(), d.link_lengths.end());
   const double lmin = *std::min_element(d.link_lengths.begin(), d.link_lengths.end());
-  if (!(o.clearance >= 0)) throw core::InputError("link_parts.clearance", "must be >= 0");
+  if (!(o.clearance >= 0)) throw core::InputError("clearance", "must be >= 0");
   d.clearance = o.clearance;
   d.chordal_error = o.chordal_error > 0 ? o.chordal_error : 0.05;
   d.boss_radius = o.boss_radius > 0 ? o.boss_radius : std::min(0.1 * lmax, 0.22 * lmin);
@@ -67,12 +67,12 @@ LinkPartDimensions size_parts(const std::array<geom::CommonNormal, 4>& normals, 
   d.axial_gap = o.axial_gap > 0 ? o.axial_gap : std::max(2 * d.clearance, 0.4);
   d.hole_radius = d.pin_radius + d.clearance;
   if (!(d.hole_radius < 0.85 * d.boss_radius))
-    throw core::InputError("link_parts", "pin radius + clearance leaves less than 15% of the boss as wall");
+    throw core::InputError("clearance", "pin radius + clearance leaves less than 15% of the boss as wall");
   if (!(d.bar_radius < 0.45 * d.boss_width))
-    throw core::InputError("link_parts", "bar radius must be below 0.45 x boss width");
+    throw core::InputError("bar_radius", "must be below 0.45 x boss width");
   if (!(2 * d.boss_radius < lmin))
-    throw core::InputError("link_parts", "bosses of radius " + std::to_string(d.boss_radius) +
-                                             " mm overlap on the shortest link (" + std::to_string(lmin) + " mm)");
+    throw core::InputError("boss_radius", "bosses of radius " + std::to_string(d.boss_radius) +
+                                              " mm overlap on the shortest link (" + std::to_string(lmin) + " mm)");
   return d;
 }
 

@@ -131,10 +131,6 @@ bool bounds_a_volume(const core::TriangleMesh& mesh) {
   return true;
 }
 
-bool solids_intersect(const core::TriangleMesh& a, const core::TriangleMesh& b) {
-  return !intersecting_pairs({a, b}).empty();
-}
-
 std::vector<std::array<int, 2>> intersecting_pairs(const std::vector<core::TriangleMesh>& solids) {
   const int n = static_cast<int>(solids.size());
   std::vector<SurfaceMesh> meshes(n);

@@ -23,11 +23,9 @@ bool self_intersects(const core::TriangleMesh& mesh, bool combinatorial_manifold
 // normals pointing out (nested shells alternate orientation); CGAL PMP::does_bound_a_volume.
 bool bounds_a_volume(const core::TriangleMesh& mesh);
 
-// Whether two closed meshes intersect: their surfaces cross or one lies inside the other
-// (CGAL PMP::do_intersect). Both must be valid closed manifolds.
-bool solids_intersect(const core::TriangleMesh& a, const core::TriangleMesh& b);
-
-// The pairs (i, j), i < j, of solids that intersect (as solids_intersect), each built once.
+// The pairs (i, j), i < j, of solids that intersect: their surfaces cross or one lies inside the
+// other (CGAL PMP::do_intersect with volume tests); each mesh is built once. A mesh that is not a
+// closed manifold intersects everything, so that no collision is missed.
 std::vector<std::array<int, 2>> intersecting_pairs(const std::vector<core::TriangleMesh>& solids);
 
 }  // namespace screwmesh::mesh::detail

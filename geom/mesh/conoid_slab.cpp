@@ -36,6 +36,12 @@ struct Generator {
   double phi, z, t_axis, slope = 0.0;
 };
 
+// The generators of s at the samples us, in increasing φ. A right conoid's generators are
+// perpendicular intersectors of its nodal line (for the finite screw cylindroid, Ramahi-Tokad
+// eqs. (19)-(20), meeting it at Y_α of eq. (21); for the cylindroid of two screws, z = A sin 2θ in
+// the principal frame, Perez Gracia eq. (3.11)): refused with InputError ("nodal_line") otherwise,
+// and ("u") unless they turn monotonically through at most a half turn, so that off the nodal line
+// the surface is a graph over its plane. ∂z/∂φ by central differences (one-sided at the ends).
 std::vector<Generator> generators_about(const RuledSurface& s, const std::vector<double>& us,
                                         const AxisFrame& frame) {
   std::vector<Generator> g;
@@ -117,24 +123,28 @@ void add_sector(const std::vector<Column>& sector, bool closed, std::vector<Colu
   if (closed) zipper(sector[n - 1].rho, base[n - 1], sector[0].rho, base[0], dom);
 }
 
-}  // namespace
-
-ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, double thickness,
-                       double chordal_error, double inner_radius, double hub_radius) {
-  const RuledSurfaceSampling sampling = sample_ruled_surface(s, chordal_error);
-  const AxisFrame frame(nodal_line);
-  const std::vector<Generator> gens = generators_about(s, sampling.u, frame);
-  const double step = sampling.t[1] - sampling.t[0];
-  const double half = 0.5 * thickness;
-  // Vertical half-thickness giving normal half-thickness `half` on the graph z = f(ρ, φ).
-  auto half_height = [&](double slope, double rho) {
+// The vertical half-thickness (mm) that gives normal half-thickness `half` on the graph
+// z = f(ρ, φ) at distance ρ from the nodal line, for a generator of slope ∂z/∂φ: to first order
+// half √(1 + (∂z/∂φ)²/ρ²), frozen at hub_radius inside it (the hub hides it there).
+struct HalfHeight {
+  double half, hub_radius;
+  double operator()(double slope, double rho) const {
     const double r = std::max(rho, hub_radius);
     return half * std::sqrt(1.0 + slope * slope / (r * r));
-  };
+  }
+};
 
-  ConoidSlab out;
-  // Each generator has a side t > t_axis (ray φ) and a side t < t_axis (ray φ + π).
-  std::vector<Column> sides[2];
+// The columns of the two sides of the generators (side 0: t > t_axis, ray φ; side 1: t < t_axis,
+// ray φ + π), each sampled every `step` from inner_radius (or the nearer end of the t range) to
+// its far end; needs_hub: some generator's range reaches inside inner_radius.
+struct Sides {
+  std::vector<Column> side[2];
+  bool needs_hub = false;
+};
+
+Sides split_generators(const RuledSurface& s, const std::vector<Generator>& gens, double inner_radius,
+                       double step) {
+  Sides out;
   std::size_t absent[2] = {0, 0};
   for (const Generator& g : gens) {
     const double lo[2] = {s.t0 - g.t_axis, g.t_axis - s.t1}, hi[2] = {s.t1 - g.t_axis, g.t_axis - s.t0};
@@ -146,52 +156,67 @@ ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, doub
         ++absent[k];
         continue;
       }
-      sides[k].push_back({g.phi + k * pi, g.z, g.slope, radii(from, hi[k], step)});
+      out.side[k].push_back({g.phi + k * pi, g.z, g.slope, radii(from, hi[k], step)});
     }
   }
+  // A side present on some generators only would leave a domain with holes in it.
   for (int k = 0; k < 2; ++k)
     if (absent[k] != 0 && absent[k] != gens.size())
       throw core::InputError("t", "the range must reach beyond the hub on every generator or on none");
-  if (out.needs_hub) {
-    out.hub_z_min = std::numeric_limits<double>::infinity();
-    out.hub_z_max = -out.hub_z_min;
-    for (const Generator& g : gens) {
-      const double h = half_height(g.slope, inner_radius);
-      out.hub_z_min = std::min(out.hub_z_min, g.z - h);
-      out.hub_z_max = std::max(out.hub_z_max, g.z + h);
-    }
-  }
+  return out;
+}
 
-  std::vector<Column> cols;
-  Domain dom;
-  const bool both = !sides[0].empty() && !sides[1].empty();
-  const double gap = both ? sides[1].front().phi - sides[0].back().phi : 1.0;
-  // Sides whose facing generators are within the chordal error of each other at the rim are one
-  // annulus (a half turn, or a range such as Ramahi-Tokad's |α| ≤ π − 0.001); the rays where they
-  // meet carry the samples of both, on the first side's ray.
+// The heights along the nodal line that a hub must enclose: the slab's inner walls, at
+// inner_radius, of every generator.
+void set_hub_heights(const std::vector<Generator>& gens, const HalfHeight& half_height, double inner_radius,
+                     ConoidSlab& out) {
+  out.hub_z_min = std::numeric_limits<double>::infinity();
+  out.hub_z_max = -out.hub_z_min;
+  for (const Generator& g : gens) {
+    const double h = half_height(g.slope, inner_radius);
+    out.hub_z_min = std::min(out.hub_z_min, g.z - h);
+    out.hub_z_max = std::max(out.hub_z_max, g.z + h);
+  }
+}
+
+// The union of two columns on one ray: both sets of samples, sorted, without repeats.
+Column merged(Column a, const Column& b) {
+  a.rho.insert(a.rho.end(), b.rho.begin(), b.rho.end());
+  std::sort(a.rho.begin(), a.rho.end());
+  a.rho.erase(std::unique(a.rho.begin(), a.rho.end()), a.rho.end());
+  return a;
+}
+
+// The planar triangulation of both sides. Sides whose facing generators are within the chordal
+// error of each other at the rim are one annulus (a half turn, or a range such as Ramahi-Tokad's
+// |α| ≤ π − 0.001); the rays where they meet carry the samples of both, on the first side's ray.
+// Otherwise each side of at least two columns is a sector of its own.
+void triangulate_sides(const Sides& sides, double chordal_error, double inner_radius, std::vector<Column>& cols,
+                       Domain& dom) {
+  const auto& side = sides.side;
+  const bool both = !side[0].empty() && !side[1].empty();
+  const double gap = both ? side[1].front().phi - side[0].back().phi : 1.0;
   double rim = inner_radius;
-  for (const auto& side : sides)
-    for (const Column& c : side) rim = std::max(rim, c.rho.back());
+  for (const auto& one : side)
+    for (const Column& c : one) rim = std::max(rim, c.rho.back());
   if (both && gap <= chordal_error / rim) {
-    auto merge = [](Column a, const Column& b) {
-      a.rho.insert(a.rho.end(), b.rho.begin(), b.rho.end());
-      std::sort(a.rho.begin(), a.rho.end());
-      a.rho.erase(std::unique(a.rho.begin(), a.rho.end()), a.rho.end());
-      return a;
-    };
-    std::vector<Column> ring(sides[0].begin(), sides[0].end() - 1);
-    ring.push_back(merge(sides[0].back(), sides[1].front()));
-    ring.insert(ring.end(), sides[1].begin() + 1, sides[1].end() - 1);
-    ring.front() = merge(ring.front(), sides[1].back());
+    std::vector<Column> ring(side[0].begin(), side[0].end() - 1);
+    ring.push_back(merged(side[0].back(), side[1].front()));
+    ring.insert(ring.end(), side[1].begin() + 1, side[1].end() - 1);
+    ring.front() = merged(ring.front(), side[1].back());
     add_sector(ring, true, cols, dom);
   } else {
     for (int k = 0; k < 2; ++k)
-      if (sides[k].size() >= 2) add_sector(sides[k], false, cols, dom);
+      if (side[k].size() >= 2) add_sector(side[k], false, cols, dom);
   }
-  if (dom.triangles.empty()) return out;
+}
 
-  // Top (2i) and bottom (2i + 1) copies of every domain point.
-  core::TriangleMesh& m = out.mesh;
+// The closed slab over the domain: a top (vertex 2i) and a bottom (2i + 1) copy of every domain
+// point, half_height above and below the surface along the nodal line, and walls standing on the
+// domain's boundary (its edges without their reverse; the domain on their left).
+core::TriangleMesh thickened(const Domain& dom, const std::vector<Column>& cols, const HalfHeight& half_height,
+                             const AxisFrame& frame) {
+  core::TriangleMesh m;
   m.vertices.reserve(2 * dom.points.size());
   for (const auto& [c, k] : dom.points) {
     const Column& col = cols[c];
@@ -207,7 +232,6 @@ ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, doub
     m.triangles.push_back({2 * t[0] + 1, 2 * t[2] + 1, 2 * t[1] + 1});
     for (int e = 0; e < 3; ++e) edges.insert(key(t[e], t[(e + 1) % 3]));
   }
-  // Walls on the boundary of the domain (edges without their reverse; the domain on their left).
   for (const auto& t : dom.triangles)
     for (int e = 0; e < 3; ++e) {
       const std::uint32_t a = t[e], b = t[(e + 1) % 3];
@@ -215,6 +239,28 @@ ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, doub
       m.triangles.push_back({2 * a + 1, 2 * b + 1, 2 * b});
       m.triangles.push_back({2 * a + 1, 2 * b, 2 * a});
     }
+  return m;
+}
+
+}  // namespace
+
+ConoidSlab conoid_slab(const RuledSurface& s, const geom::Line& nodal_line, double thickness,
+                       double chordal_error, double inner_radius, double hub_radius) {
+  const RuledSurfaceSampling sampling = sample_ruled_surface(s, chordal_error);
+  const AxisFrame frame(nodal_line);
+  const std::vector<Generator> gens = generators_about(s, sampling.u, frame);
+  const double step = sampling.t[1] - sampling.t[0];
+  const HalfHeight half_height{0.5 * thickness, hub_radius};
+
+  ConoidSlab out;
+  const Sides sides = split_generators(s, gens, inner_radius, step);
+  out.needs_hub = sides.needs_hub;
+  if (out.needs_hub) set_hub_heights(gens, half_height, inner_radius, out);
+  std::vector<Column> cols;
+  Domain dom;
+  triangulate_sides(sides, chordal_error, inner_radius, cols, dom);
+  if (dom.triangles.empty()) return out;
+  out.mesh = thickened(dom, cols, half_height, frame);
   return out;
 }
 

@@ -1,7 +1,9 @@
 #include "screwmesh/mesh/lathe_mesh.h"
 
 #include <cmath>
-#include <stdexcept>
+#include <string>
+
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
@@ -9,15 +11,16 @@ namespace screwmesh::mesh {
 core::TriangleMesh lathe_mesh(const geom::Vec3& origin, const geom::Vec3& axis,
                               const std::vector<std::array<double, 2>>& profile, int segments, double phase) {
   const std::size_t np = profile.size();
-  if (segments < 3 || np < 3 || std::abs(axis.norm() - 1) > 1e-9)
-    throw std::invalid_argument("lathe_mesh: needs a unit axis, >= 3 segments and >= 3 profile points");
+  if (std::abs(axis.norm() - 1) > 1e-9) throw core::InputError("axis", "must be a unit vector");
+  if (np < 3) throw core::InputError("profile", "needs at least 3 points");
+  if (segments < 3) throw core::InputError("segments", "must be at least 3");
   const bool capped = profile.front()[0] == 0.0;
   if (capped != (profile.back()[0] == 0.0))
-    throw std::invalid_argument("lathe_mesh: a profile touches the axis at both ends or not at all");
+    throw core::InputError("profile", "must touch the axis (r = 0) at both ends or at neither");
   for (std::size_t k = 0; k < np; ++k) {
     const bool end = k == 0 || k + 1 == np;
     if (!(profile[k][0] > 0.0) && !(capped && end))
-      throw std::invalid_argument("lathe_mesh: profile radius must be > 0 away from the poles");
+      throw core::InputError("profile[" + std::to_string(k) + "]", "radius must be > 0 away from the poles");
   }
   const geom::Vec3 u = geom::any_perpendicular(axis), v = axis.cross(u);
   const auto n = static_cast<std::uint32_t>(segments);

@@ -1,11 +1,11 @@
 #include "screwmesh/mesh/link_collisions.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include <tbb/parallel_for.h>
 
 #include "cgal_queries.h"
+#include "screwmesh/core/input_error.h"
 
 namespace screwmesh::mesh {
 
@@ -15,7 +15,8 @@ std::vector<std::array<int, 2>> colliding_links(const std::array<core::TriangleM
 
 ThetaSweep collision_free_theta(const BennettLinkParts& parts, const JointAxesAt& axes_at, int samples,
                                 double begin, double end) {
-  if (samples < 2 || !(end > begin)) throw std::invalid_argument("collision_free_theta: needs samples >= 2, end > begin");
+  if (samples < 2) throw core::InputError("samples", "must be at least 2");
+  if (!(end > begin)) throw core::InputError("end", "must be greater than begin");
   ThetaSweep sweep;
   const bool full = std::abs(end - begin - 2 * M_PI) < 1e-12;
   const int n = samples;  // on a full turn the sample at `end` would repeat the one at `begin`

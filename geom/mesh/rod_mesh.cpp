@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "length_checks.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/lathe_mesh.h"
 #include "screwmesh/geom/vec.h"
 
@@ -12,8 +13,10 @@ namespace screwmesh::mesh {
 core::TriangleMesh rod_mesh(const geom::Vec3& a, const geom::Vec3& b, double radius, int segments,
                             double phase) {
   const geom::Vec3 axis = b - a;
-  if (!(axis.norm() > 0.0) || !(radius > 0.0) || segments < 3 || !axis.allFinite())
-    throw std::invalid_argument("rod_mesh: needs a != b, radius > 0 and at least 3 segments");
+  if (!axis.allFinite()) throw core::InputError("b", "must be a finite point at a finite distance from a");
+  if (!(axis.norm() > 0.0)) throw core::InputError("b", "must differ from a");
+  detail::require_positive_length(radius, "radius");
+  if (segments < 3) throw core::InputError("segments", "must be at least 3");
   const double l = axis.norm(), side = 2.0 * M_PI * radius / segments;
   // A ring every side width keeps the side faces near-square. Where a rod crosses another solid
   // at a small angle, the corefinement cuts its faces along long, nearly parallel curves; faces as

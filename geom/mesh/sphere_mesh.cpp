@@ -1,8 +1,9 @@
 #include "screwmesh/mesh/sphere_mesh.h"
 
 #include <cmath>
-#include <stdexcept>
 
+#include "length_checks.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/lathe_mesh.h"
 #include "screwmesh/geom/vec.h"
 
@@ -10,9 +11,9 @@ namespace screwmesh::mesh {
 
 core::TriangleMesh sphere_mesh(const geom::Vec3& center, double radius, int segments, const geom::Vec3& pole,
                                double phase) {
-  if (!(radius > 0.0) || segments < 4 || segments % 2 != 0)
-    throw std::invalid_argument("sphere_mesh: needs radius > 0 and an even segments >= 4");
-  if (!(std::abs(pole.norm() - 1.0) < 1e-9)) throw std::invalid_argument("sphere_mesh: pole must be a unit vector");
+  detail::require_positive_length(radius, "radius");
+  if (segments < 4 || segments % 2 != 0) throw core::InputError("segments", "must be even and at least 4");
+  if (!(std::abs(pole.norm() - 1.0) < 1e-9)) throw core::InputError("pole", "must be a unit vector");
   // A meridian from the south pole to the north pole, segments / 2 bands of equal latitude step.
   const int bands = segments / 2;
   std::vector<std::array<double, 2>> meridian;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "length_checks.h"
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/mesh_union.h"
@@ -24,7 +25,7 @@ double longest_edge(const std::array<geom::Vec3, 4>& p) {
 void require_finite(const std::array<geom::Vec3, 4>& p) {
   for (int i = 0; i < 4; ++i)
     if (!p[i].allFinite())
-      throw core::InputError("tetrahedron", "vertex " + std::to_string(i) + " is not finite");
+      throw core::InputError("vertices[" + std::to_string(i) + "]", "not a finite point");
 }
 
 // The Bennett tetrahedron is symmetric under a half turn, so its rods and nodes would line up
@@ -51,7 +52,7 @@ core::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& p) {
   const double six_volume = (p[1] - p[0]).dot((p[2] - p[0]).cross(p[3] - p[0]));
   const double l = longest_edge(p);
   if (!(std::abs(six_volume) > 6e-9 * l * l * l))
-    throw core::InputError("tetrahedron", "the four vertices are coplanar (no solid to build)");
+    throw core::InputError("vertices", "the four vertices are coplanar (no solid to build)");
   core::TriangleMesh m;
   m.vertices.assign(p.begin(), p.end());
   // With (p1 − p0)·((p2 − p0)×(p3 − p0)) > 0 these faces are counter-clockwise seen from outside.
@@ -80,8 +81,9 @@ double tetrahedron_node_radius(const std::array<geom::Vec3, 4>& p, int i, double
 core::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& p, double rod_radius,
                                      double chordal_error, double node_radius_ratio) {
   require_finite(p);
-  if (!(rod_radius > 0) || !(chordal_error > 0) || !(node_radius_ratio >= 1))
-    throw core::InputError("tetrahedron", "needs rod radius > 0, chordal error > 0, node ratio >= 1");
+  detail::require_positive_length(rod_radius, "rod_radius");
+  detail::require_positive_length(chordal_error, "chordal_error");
+  if (!(node_radius_ratio >= 1)) throw core::InputError("node_radius_ratio", "must be at least 1");
   std::array<double, 4> node;
   for (int i = 0; i < 4; ++i) node[i] = tetrahedron_node_radius(p, i, rod_radius, node_radius_ratio);
   std::vector<core::TriangleMesh> parts;
@@ -89,8 +91,8 @@ core::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& p, double 
     const int a = kEdges[k][0], b = kEdges[k][1];
     const geom::Vec3 u = (p[b] - p[a]).normalized();
     if (!((p[b] - p[a]).norm() > node[a] + node[b]))
-      throw core::InputError("tetrahedron", "edge " + std::to_string(a) + "-" + std::to_string(b) +
-                                                " is not longer than the radii of its two nodes");
+      throw core::InputError("rod_radius", "edge " + std::to_string(a) + "-" + std::to_string(b) +
+                                               " is not longer than the radii of its two nodes");
     // Each rod ends inside its nodes, half a node radius from the vertex (its end disc, within
     // 0.9 node radii, stays inside), so that no two rod ends touch; phases differ from rod to rod.
     parts.push_back(rod_mesh(p[a] + 0.5 * node[a] * u, p[b] - 0.5 * node[b] * u, rod_radius,

@@ -1,5 +1,5 @@
-// The per-part files and the assembly file of a scene: every file named after its part, all
-// staged until one commit, each re-importing with its part's triangle count.
+// The per-part files of a scene: every file named after its part, all staged until one commit,
+// each re-importing with its part's triangle count.
 #include <gtest/gtest.h>
 
 #include "export_fixture.h"
@@ -19,26 +19,22 @@ TEST_F(PartFiles, FileNamesAreSafeAndAsciiStlIsSetApart) {
   EXPECT_EQ(export_::file_name("../x", export_::MeshFormat::obj), ".._x.obj");
 }
 
-TEST_F(PartFiles, EveryPartAndTheAssemblyInEveryFormatAfterOneCommit) {
+TEST_F(PartFiles, EveryPartInEveryFormatAfterOneCommit) {
   const auto parts = three_parts();
   export_::AtomicOutput out;
-  const auto written = export_::write_part_files(parts, dir, export_::all_formats(), "assembly", out);
+  const auto written = export_::write_part_files(parts, dir, export_::all_formats(), out);
   EXPECT_TRUE(listing().empty() || listing().front().starts_with("."));  // only temporaries so far
   out.commit();
-  ASSERT_EQ(written.size(), export_::all_formats().size() * (parts.size() + 1));
-  std::size_t total = 0;
-  for (const auto& p : parts) total += p.mesh.triangle_count();
+  ASSERT_EQ(written.size(), export_::all_formats().size() * parts.size());
   for (const auto& w : written) {
     SCOPED_TRACE(w.path.string());
     const std::size_t expected =
-        w.part == "assembly" ? total
-                             : std::find_if(parts.begin(), parts.end(), [&](auto& p) { return p.name == w.part; })
-                                   ->mesh.triangle_count();
+        std::find_if(parts.begin(), parts.end(), [&](auto& p) { return p.name == w.part; })->mesh.triangle_count();
     EXPECT_EQ(w.triangles, expected);
     EXPECT_EQ(export_::import_mesh(w.path).triangle_count(), expected);
   }
-  // 4 files × 6 formats, plus the .mtl of each OBJ; no temporary left.
-  EXPECT_EQ(listing().size(), written.size() + parts.size() + 1);
+  // 3 files × 6 formats, plus the .mtl of each OBJ; no temporary left.
+  EXPECT_EQ(listing().size(), written.size() + parts.size());
   for (const auto& name : listing()) EXPECT_NE(name.front(), '.') << name;
 }
 
@@ -48,7 +44,7 @@ TEST_F(PartFiles, ClashingFileNamesAreRefusedAndNothingIsWritten) {
   parts[0].name = "cube_1";  // … clashes with this one
   {
     export_::AtomicOutput out;
-    EXPECT_THROW(export_::write_part_files(parts, dir, export_::all_formats(), "", out), export_::ExportError);
+    EXPECT_THROW(export_::write_part_files(parts, dir, export_::all_formats(), out), export_::ExportError);
   }
   EXPECT_TRUE(listing().empty());
 }

@@ -16,13 +16,18 @@ set(fuzz_sources
   ${PROJECT_SOURCE_DIR}/cli/cmd_cylindroid.cpp
   ${PROJECT_SOURCE_DIR}/cli/cylindroid_of_line_displacement.cpp
   ${PROJECT_SOURCE_DIR}/cli/cylindroid_of_screws.cpp
-  ${PROJECT_SOURCE_DIR}/cli/generator_combination_json.cpp)
+  ${PROJECT_SOURCE_DIR}/cli/generator_combination_json.cpp
+  ${PROJECT_SOURCE_DIR}/cli/read_task.cpp
+  ${PROJECT_SOURCE_DIR}/pipeline/task.cpp
+  ${PROJECT_SOURCE_DIR}/export/mesh_format.cpp
+  ${PROJECT_SOURCE_DIR}/raytrace/camera.cpp)
 file(GLOB geom_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/geom/*.cpp)
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(fuzz_exe ${CMAKE_BINARY_DIR}/bin/fuzz_json_inputs)
 add_custom_command(OUTPUT ${fuzz_exe}
   COMMAND ${SCREWMESH_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
           -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/core/include -I${PROJECT_SOURCE_DIR}/geom/include -I${PROJECT_SOURCE_DIR}/cli
+          -I${PROJECT_SOURCE_DIR}/pipeline/include -I${PROJECT_SOURCE_DIR}/export/include -I${PROJECT_SOURCE_DIR}/raytrace/include
           -I${eigen_include} ${fuzz_sources} ${geom_sources} -o ${fuzz_exe}
   DEPENDS ${fuzz_sources} ${geom_sources}
   COMMENT "Building the libFuzzer target with clang++"

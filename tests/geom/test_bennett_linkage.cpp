@@ -107,10 +107,10 @@ TEST(BennettLinkage, RefusesWhatIsNotABennettLinkage) {
   EXPECT_THROW(BennettLinkage::from_parameters(a, alpha, a, alpha), InputError);  // folded
   EXPECT_THROW(BennettLinkage::from_parameters(a, NAN, b, beta), InputError);
   try {
-    BennettLinkage::from_parameters(a, alpha, 2 * b, beta, RigidTransform::identity(), 1e-9, "bennett.b");
+    BennettLinkage::from_parameters(a, alpha, 2 * b, beta, RigidTransform::identity(), 1e-9);
     FAIL();
   } catch (const core::InputError& e) {
-    EXPECT_EQ(e.field_path, "bennett.b");
+    EXPECT_EQ(e.field_path, "b");  // the argument that breaks eq. (2.2)
     EXPECT_NE(std::string(e.what()).find("Bennett's condition"), std::string::npos);
   }
   // nearly planar (twists 1e-6) is still a Bennett linkage and closes

@@ -18,7 +18,7 @@ double twist_residual(const FiniteScrewCylindroid& f, double alpha) {
 
 std::string refused_field(const Vec3& g1, const Vec3& v1, const Vec3& g2, const Vec3& v2) {
   try {
-    FiniteScrewCylindroid(g1, v1, g2, v2, "line_displacement");
+    FiniteScrewCylindroid(g1, v1, g2, v2);
   } catch (const core::InputError& e) {
     return e.field_path;
   }
@@ -28,13 +28,13 @@ std::string refused_field(const Vec3& g1, const Vec3& v1, const Vec3& g2, const 
 TEST(FiniteScrewCylindroidSingular, ParallelLinesAreRefused) {
   const Vec3 g = Vec3(1, 2, 2).normalized();
   // A pure translation task (g2 = g1, v2 − v1 along g1) and a rotation about an axis ∥ g1.
-  EXPECT_EQ(refused_field(g, {1, 0, 0}, g, Vec3(1, 0, 0) + 3 * g), "line_displacement.g2");
-  EXPECT_EQ(refused_field(g, {1, 0, 0}, g, {0, 5, -1}), "line_displacement.g2");
+  EXPECT_EQ(refused_field(g, {1, 0, 0}, g, Vec3(1, 0, 0) + 3 * g), "g2");
+  EXPECT_EQ(refused_field(g, {1, 0, 0}, g, {0, 5, -1}), "g2");
   // A pure translation across the line.
-  EXPECT_EQ(refused_field(g, {1, 0, 0}, g, Vec3(1, 0, 0) + any_perpendicular(g)), "line_displacement.g2");
+  EXPECT_EQ(refused_field(g, {1, 0, 0}, g, Vec3(1, 0, 0) + any_perpendicular(g)), "g2");
   // Within kParallelTolerance of parallel.
   const Vec3 g2 = (g + 1e-10 * any_perpendicular(g)).normalized();
-  EXPECT_EQ(refused_field(g, {1, 0, 0}, g2, {0, 5, -1}), "line_displacement.g2");
+  EXPECT_EQ(refused_field(g, {1, 0, 0}, g2, {0, 5, -1}), "g2");
   try {
     FiniteScrewCylindroid(g, {1, 0, 0}, g, {0, 5, -1});
   } catch (const core::InputError& e) {
@@ -44,17 +44,17 @@ TEST(FiniteScrewCylindroidSingular, ParallelLinesAreRefused) {
 
 TEST(FiniteScrewCylindroidSingular, IdentityIsRefused) {
   const Vec3 g = Vec3(0, 0.6, 0.8);
-  EXPECT_EQ(refused_field(g, {1, 2, 3}, g, {1, 2, 3}), "line_displacement.v2");
+  EXPECT_EQ(refused_field(g, {1, 2, 3}, g, {1, 2, 3}), "v2");
 }
 
 TEST(FiniteScrewCylindroidSingular, ZeroOrNonFiniteInputIsRefused) {
   const Vec3 a(0, 0, 1), b(0, 1, 0), p(1, 2, 3);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(refused_field(Vec3::Zero(), p, b, p), "line_displacement.g1");
-  EXPECT_EQ(refused_field(a, p, Vec3::Zero(), p), "line_displacement.g2");
-  EXPECT_EQ(refused_field(a, Vec3(nan, 0, 0), b, p), "line_displacement.v1");
-  EXPECT_EQ(refused_field(a, p, b, Vec3(0, INFINITY, 0)), "line_displacement.v2");
-  EXPECT_EQ(refused_field(Vec3(0, nan, 1), p, b, p), "line_displacement.g1");
+  EXPECT_EQ(refused_field(Vec3::Zero(), p, b, p), "g1");
+  EXPECT_EQ(refused_field(a, p, Vec3::Zero(), p), "g2");
+  EXPECT_EQ(refused_field(a, Vec3(nan, 0, 0), b, p), "v1");
+  EXPECT_EQ(refused_field(a, p, b, Vec3(0, INFINITY, 0)), "v2");
+  EXPECT_EQ(refused_field(Vec3(0, nan, 1), p, b, p), "g1");
   // A non-unit but non-zero g is a direction: it is normalized, not refused, by the value type.
   const FiniteScrewCylindroid f(3 * a, p, 0.5 * b, p + Vec3(1, 0, 0));
   EXPECT_NEAR(f.g1().norm(), 1.0, 1e-15);

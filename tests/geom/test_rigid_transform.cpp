@@ -51,14 +51,14 @@ TEST(RigidTransform, ConjugateDisplacementHasTheMovedScrew) {
 TEST(RigidTransform, CheckedMatrixNamesTheField) {
   Mat4 m = Mat4::Identity();
   m(0, 1) = 1e-3;
-  EXPECT_THROW(RigidTransform::from_matrix_checked(m, "pose"), InputError);
+  EXPECT_THROW(RigidTransform::from_matrix_checked(m), InputError);
   try {
-    RigidTransform::from_matrix_checked(m, "pose");
+    RigidTransform::from_matrix_checked(m);
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("pose"), std::string::npos) << e.what();
+    EXPECT_EQ(e.field_path, "m");  // the argument; the command line names its JSON path
   }
   m(0, 1) = 1e-9;  // within the tolerance: accepted and projected onto a rotation
-  const RigidTransform t = RigidTransform::from_matrix_checked(m, "pose");
+  const RigidTransform t = RigidTransform::from_matrix_checked(m);
   EXPECT_LE((t.rotation.transpose() * t.rotation - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_NEAR(t.rotation.determinant(), 1.0, 1e-15);
 }

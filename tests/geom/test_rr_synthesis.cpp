@@ -164,7 +164,7 @@ TEST(RRSynthesis, RefusesEqualPositions) {
   EXPECT_NE(refusal([&] { synthesize_rr({p1, p3, p3}); }).find("positions[2]: positions 2 and 3 are the same position"),
             std::string::npos);
   EXPECT_NE(refusal([&] { synthesize_rr(FiniteScrew{}, tsai_roth_s13()); })
-                .find("relative_screws[0]: positions 1 and 2 are the same position"),
+                .find("s12: positions 1 and 2 are the same position"),
             std::string::npos);
 }
 
@@ -180,7 +180,7 @@ TEST(RRSynthesis, RefusesPureTranslation) {
 
 TEST(RRSynthesis, RefusesParallelRelativeScrews) {
   const FiniteScrew s13 = table_row({0, 0, 1}, {0, 1, 0}, 70, 0.6);  // parallel to Tsai-Roth's S12
-  EXPECT_NE(refusal([&] { synthesize_rr(tsai_roth_s12(), s13); }).find("relative_screws[1]: S12 and S13 are parallel"),
+  EXPECT_NE(refusal([&] { synthesize_rr(tsai_roth_s12(), s13); }).find("s13: S12 and S13 are parallel"),
             std::string::npos);
   const FiniteScrew anti = table_row({0, 0, -1}, {2, 1, 0}, 20, 0.3);
   EXPECT_NE(refusal([&] { synthesize_rr(tsai_roth_s12(), anti); }).find("S12 and S13 are parallel"), std::string::npos);
@@ -189,7 +189,7 @@ TEST(RRSynthesis, RefusesParallelRelativeScrews) {
 TEST(RRSynthesis, RefusesZeroSlide) {
   const FiniteScrew s12 = table_row({0, 0, 1}, {0, 0, 0}, 40, 0.0);
   EXPECT_NE(refusal([&] { synthesize_rr(s12, tsai_roth_s13()); })
-                .find("relative_screws[0]: zero slide between positions 1 and 2"),
+                .find("s12: zero slide between positions 1 and 2"),
             std::string::npos);
   const FiniteScrew s13 = table_row({std::sin(30 * kDeg), 0, std::cos(30 * kDeg)}, {0, 1, 0}, 70, 0.0);
   EXPECT_NE(refusal([&] { synthesize_rr(tsai_roth_s12(), s13); }).find("zero slide between positions 1 and 3"),

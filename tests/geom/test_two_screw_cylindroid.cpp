@@ -263,10 +263,10 @@ TEST(TwoScrewCylindroid, IdenticalScrewsAreRefused) {
   const Screw s = screw({1, 2, 3}, Vec3(1, 1, 0).normalized(), 0.7);
   for (const Screw& t : {s, Screw{s.axis.reversed(), s.pitch}}) {
     try {
-      TwoScrewCylindroid::from_screws(s, t, "in");
+      TwoScrewCylindroid::from_screws(s, t);
       FAIL();
     } catch (const core::InputError& e) {
-      EXPECT_EQ(e.field_path, "in[1]");
+      EXPECT_EQ(e.field_path, "screws[1]");
       EXPECT_NE(std::string(e.what()).find("same screw"), std::string::npos) << e.what();
     }
   }

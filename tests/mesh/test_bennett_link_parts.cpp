@@ -3,6 +3,7 @@
 
 #include "bennett_fixture.h"
 #include "random_geometry.h"
+#include "refused_argument.h"
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/bennett_link_parts.h"
 #include "screwmesh/mesh/link_collisions.h"
@@ -96,6 +97,14 @@ TEST(BennettLinkParts, ThetaSweepReportsTheFreeRange) {
   EXPECT_EQ(sweep.full_turn, free == 36);
 }
 
+TEST(BennettLinkParts, ThetaSweepRefusesTooFewSamplesOrAnEmptyRange) {
+  const auto linkage = test::DhBennett::from(60, 0.9, 40);
+  const auto axes_at = [&](double t) { return linkage.axes(t); };
+  const BennettLinkParts parts;  // refused before any link is posed
+  EXPECT_EQ(test::refused_argument([&] { collision_free_theta(parts, axes_at, 1); }), "samples");
+  EXPECT_EQ(test::refused_argument([&] { collision_free_theta(parts, axes_at, 8, 1.0, 1.0); }), "end");
+}
+
 TEST(BennettLinkParts, RandomBennettDesignsGiveValidPartsAndAFreeRange) {
   test::RandomGeometry rnd(42);
   for (int k = 0; k < 20; ++k) {
@@ -149,6 +158,9 @@ TEST(BennettLinkParts, RefusesParallelOrMeetingAxesAndTightHoles) {
   LinkPartOptions o;
   o.clearance = 4.0;
   EXPECT_THROW(bennett_link_parts(linkage.axes(1.0), o), core::InputError);
+  EXPECT_EQ(test::refused_argument([&] { bennett_link_parts(linkage.axes(1.0), o); }), "clearance");
+  o.clearance = -0.1;
+  EXPECT_EQ(test::refused_argument([&] { bennett_link_parts(linkage.axes(1.0), o); }), "clearance");
 }
 
 }  // namespace

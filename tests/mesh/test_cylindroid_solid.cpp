@@ -10,7 +10,6 @@
 #include "screwmesh/mesh/conoid_solid.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/mesh_validity.h"
-#include "screwmesh/mesh/ruled_surface_wrap.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
@@ -148,16 +147,6 @@ TEST(ConoidSolid, RefusesBadOptionsAndNonConoids) {
   EXPECT_THROW(conoid_solid(s, geom::Line{Vec3::UnitX(), Vec3::Zero()}, o), core::InputError);
   EXPECT_THROW(conoid_solid(cylindroid_surface({}, 1.0, 0.0, 3.5, -3.0, 3.0), cylindroid_nodal_line({}), o),
                core::InputError);
-}
-
-TEST(RuledSurfaceWrap, ClosedValidSolidAroundACylindroid) {
-  // The fallback for any ruled surface, valid by CGAL's guarantee; coarse to stay fast.
-  const RuledSurface s = cylindroid_surface({}, 1.0, -pi / 2, pi / 2, -3.0, 3.0);
-  const core::TriangleMesh m = ruled_surface_wrap(s, 0.6, 0.05, 0.6);
-  const MeshValidity v = check_mesh(m);
-  expect_valid(m, "wrap");
-  EXPECT_EQ(v.components, 1u);
-  EXPECT_THROW(ruled_surface_wrap(s, 0.6, 0.05, 0.0), core::InputError);
 }
 
 }  // namespace

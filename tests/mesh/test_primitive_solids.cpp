@@ -1,12 +1,11 @@
-// Rods, spheres and boxes: valid solids whose volumes match the analytic ones within the chordal error.
+// Rods, spheres and lathes: valid solids whose volumes match the analytic ones within the chordal error.
 #include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "mesh_fixtures.h"
 #include "random_geometry.h"
-#include "screwmesh/mesh/box_mesh.h"
+#include "refused_argument.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/lathe_mesh.h"
 #include "screwmesh/mesh/mesh_validity.h"
@@ -59,10 +58,14 @@ TEST(RodMesh, RandomRodsAreValidWithPrismAndCylinderVolumes) {
   }
 }
 
-TEST(RodMesh, RefusesDegenerateInput) {
-  EXPECT_THROW(rod_mesh(Vec3::Zero(), Vec3::Zero(), 1, 8), std::invalid_argument);
-  EXPECT_THROW(rod_mesh(Vec3::Zero(), Vec3::UnitX(), 0, 8), std::invalid_argument);
-  EXPECT_THROW(rod_mesh(Vec3::Zero(), Vec3::UnitX(), 1, 2), std::invalid_argument);
+using test::refused_argument;
+
+TEST(RodMesh, RefusesDegenerateInputNamingTheArgument) {
+  EXPECT_EQ(refused_argument([] { rod_mesh(Vec3::Zero(), Vec3::Zero(), 1, 8); }), "b");
+  EXPECT_EQ(refused_argument([] { rod_mesh(Vec3::Zero(), Vec3(0, 0, INFINITY), 1, 8); }), "b");
+  EXPECT_EQ(refused_argument([] { rod_mesh(Vec3::Zero(), Vec3::UnitX(), 0, 8); }), "radius");
+  EXPECT_EQ(refused_argument([] { rod_mesh(Vec3::Zero(), Vec3::UnitX(), NAN, 8); }), "radius");
+  EXPECT_EQ(refused_argument([] { rod_mesh(Vec3::Zero(), Vec3::UnitX(), 1, 2); }), "segments");
 }
 
 // The distance from the centre to the plane of each facet: the sphere shrunk by the chordal error
@@ -92,22 +95,12 @@ TEST(SphereMesh, RandomSpheresAreValidWithinTheChordalError) {
   }
 }
 
-TEST(BoxMesh, OrientedBoxesAreValidWithAnalyticVolume) {
-  test::RandomGeometry rnd(14);
-  for (int i = 0; i < 20; ++i) {
-    const Vec3 h(rnd.uniform(0.1, 20), rnd.uniform(0.1, 20), rnd.uniform(0.1, 20));
-    const MeshValidity v = check_mesh(box_mesh(rnd.transform(100), h));
-    ASSERT_TRUE(v.valid);
-    ASSERT_NEAR(v.volume, 8 * h.prod(), 1e-12 * 8 * h.prod());
-  }
-  EXPECT_THROW(box_mesh(Vec3::Zero(), Vec3(1, 0, 1)), std::invalid_argument);
+TEST(SphereMesh, RefusesDegenerateInputNamingTheArgument) {
+  EXPECT_EQ(refused_argument([] { sphere_mesh(Vec3::Zero(), 0, 8); }), "radius");
+  EXPECT_EQ(refused_argument([] { sphere_mesh(Vec3::Zero(), 1, 7); }), "segments");
+  EXPECT_EQ(refused_argument([] { sphere_mesh(Vec3::Zero(), 1, 2); }), "segments");
+  EXPECT_EQ(refused_argument([] { sphere_mesh(Vec3::Zero(), 1, 8, Vec3(0, 0, 2)); }), "pole");
 }
-
-}  // namespace
-}  // namespace screwmesh::mesh
-
-namespace screwmesh::mesh {
-namespace {
 
 TEST(LatheMesh, RingIsAValidSolidOfGenusOneWithThePrismVolume) {
   test::RandomGeometry rnd(15);
@@ -120,7 +113,11 @@ TEST(LatheMesh, RingIsAValidSolidOfGenusOneWithThePrismVolume) {
     ASSERT_NEAR(v.volume, 0.5 * n * std::sin(2 * M_PI / n) * (R * R - r * r) * z, 1e-10 * R * R * z);
   }
   // A profile touching the axis at one end only is refused.
-  EXPECT_THROW(lathe_mesh(Vec3::Zero(), Vec3::UnitZ(), {{0, 0}, {1, 0}, {1, 1}}, 8), std::invalid_argument);
+  EXPECT_EQ(refused_argument([] { lathe_mesh(Vec3::Zero(), Vec3::UnitZ(), {{0, 0}, {1, 0}, {1, 1}}, 8); }), "profile");
+  EXPECT_EQ(refused_argument([] { lathe_mesh(Vec3::Zero(), Vec3::UnitZ(), {{0, 0}, {0, 0.5}, {0, 1}}, 8); }), "profile[1]");
+  EXPECT_EQ(refused_argument([] { lathe_mesh(Vec3::Zero(), Vec3::UnitZ(), {{1, 0}, {2, 0}}, 8); }), "profile");
+  EXPECT_EQ(refused_argument([] { lathe_mesh(Vec3::Zero(), Vec3(0, 0, 2), {{1, 0}, {2, 0}, {2, 1}}, 8); }), "axis");
+  EXPECT_EQ(refused_argument([] { lathe_mesh(Vec3::Zero(), Vec3::UnitZ(), {{1, 0}, {2, 0}, {2, 1}}, 2); }), "segments");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "random_geometry.h"
+#include "refused_argument.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/rr_synthesis.h"
 #include "screwmesh/core/input_error.h"
@@ -41,8 +42,10 @@ TEST(TetrahedronSolid, ValidWithTheDeterminantVolumeInEitherOrder) {
 TEST(TetrahedronSolid, CoplanarVerticesAreRefused) {
   const std::array<Vec3, 4> flat{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 1e-12)};
   EXPECT_THROW(tetrahedron_solid(flat), core::InputError);
+  EXPECT_EQ(test::refused_argument([&] { tetrahedron_solid(flat); }), "vertices");
   const std::array<Vec3, 4> nan{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, std::nan(""))};
   EXPECT_THROW(tetrahedron_solid(nan), core::InputError);
+  EXPECT_EQ(test::refused_argument([&] { tetrahedron_solid(nan); }), "vertices[3]");
 }
 
 TEST(TetrahedronFrame, FusedRodsAreOneValidSolidOfGenusThree) {
@@ -151,6 +154,14 @@ TEST(TetrahedronFrame, SymmetricTetrahedraAtAnyScaleGiveValidFloatSafeFrames) {
 TEST(TetrahedronFrame, ShortEdgeIsRefused) {
   const std::array<Vec3, 4> p{Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 20, 0), Vec3(0, 0, 20)};
   EXPECT_THROW(tetrahedron_frame(p, 1.0, 0.05), core::InputError);
+  EXPECT_EQ(test::refused_argument([&] { tetrahedron_frame(p, 1.0, 0.05); }), "rod_radius");
+}
+
+TEST(TetrahedronFrame, RefusesBadSizesNamingTheArgument) {
+  const std::array<Vec3, 4> p{Vec3(0, 0, 0), Vec3(20, 0, 0), Vec3(0, 20, 0), Vec3(0, 0, 20)};
+  EXPECT_EQ(test::refused_argument([&] { tetrahedron_frame(p, 0.0, 0.05); }), "rod_radius");
+  EXPECT_EQ(test::refused_argument([&] { tetrahedron_frame(p, 1.0, -1.0); }), "chordal_error");
+  EXPECT_EQ(test::refused_argument([&] { tetrahedron_frame(p, 1.0, 0.05, 0.5); }), "node_radius_ratio");
 }
 
 }  // namespace

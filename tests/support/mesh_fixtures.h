@@ -3,17 +3,17 @@
 #include <cmath>
 #include <map>
 
-#include "screwmesh/mesh/box_mesh.h"
 #include "screwmesh/mesh/transform_mesh.h"
 #include "screwmesh/geom/vec.h"
+#include "simple_meshes.h"
 
 namespace screwmesh::test {
 
 using core::TriangleMesh;
 using geom::Vec3;
 
-// The axis-aligned box [lo, lo + size].
-inline TriangleMesh box_at(const Vec3& lo, const Vec3& size) { return mesh::box_mesh(lo, lo + size); }
+// The axis-aligned box [lo, lo + size] (size > 0 componentwise).
+inline TriangleMesh box_at(const Vec3& lo, const Vec3& size) { return box_mesh(lo, lo + size); }
 
 inline TriangleMesh unit_tetrahedron() {
   TriangleMesh m;

@@ -1,6 +1,7 @@
 #pragma once
-// Small meshes for the renderer's tests and benchmark: an axis-aligned box and a UV sphere, both
-// counter-clockwise seen from outside, and an open grid over a parametrised surface.
+// Small meshes for the tests and benchmarks: an axis-aligned box (the one box of every suite) and
+// a UV sphere, both closed and counter-clockwise seen from outside, and an open grid over a
+// parametrised surface.
 #include <cmath>
 
 #include "screwmesh/core/triangle_mesh.h"
@@ -8,6 +9,7 @@
 
 namespace screwmesh::test {
 
+// The box [lo, hi] (lo < hi componentwise): 8 vertices, 12 triangles.
 inline core::TriangleMesh box_mesh(const geom::Vec3& lo, const geom::Vec3& hi) {
   core::TriangleMesh m;
   for (int i = 0; i < 8; ++i)

@@ -1,5 +1,5 @@
 #pragma once
-// write_part_files: the per-part files and the assembly file of a scene, in several formats.
+// write_part_files: one file per part of a scene, in several formats.
 #include <filesystem>
 #include <span>
 #include <string>
@@ -14,7 +14,7 @@ namespace screwmesh::export_ {
 // One file written, for the run manifest (CONTRACT.md: path, part, format, triangles).
 struct WrittenFile {
   std::filesystem::path path;  // as written: dir / file_name(...)
-  std::string part;            // the part's name, or the assembly's
+  std::string part;            // the part's name
   MeshFormat format;
   std::size_t triangles;       // triangles in the file (after remove_degenerate_triangles)
 };
@@ -23,13 +23,12 @@ struct WrittenFile {
 // '-' replaced by '_') + "-ascii" for ASCII STL + extension(f). The .mtl of an OBJ is beside it.
 std::string file_name(const std::string& stem, MeshFormat f);
 
-// Writes each part alone to dir/file_name(part.name, f) and, when assembly_name is not empty, all
-// parts together to dir/file_name(assembly_name, f), for every f in formats (write_mesh).
-// The files are written in parallel (TBB); the list is in the order above whatever the threads.
+// Writes each part alone to dir/file_name(part.name, f), for every f in formats (write_mesh); a
+// file of several parts together is write_mesh's. The files are written in parallel (TBB); the
+// list is in the order of formats, then of parts, whatever the threads.
 // Staged in `out`: nothing appears until out.commit(). Throws ExportError (also when two files
 // would get the same name).
 std::vector<WrittenFile> write_part_files(std::span<const core::Part> parts, const std::filesystem::path& dir,
-                                          std::span<const MeshFormat> formats, const std::string& assembly_name,
-                                          AtomicOutput& out);
+                                          std::span<const MeshFormat> formats, AtomicOutput& out);
 
 }  // namespace screwmesh::export_

@@ -36,18 +36,19 @@ struct BennettLinkage {
   // Relative tolerance on Bennett's condition, |b sin α − a sin β| ≤ tol · max(a, b).
   static constexpr double kDefaultTolerance = 1e-9;
 
-  // From link lengths and twists; refuses (InputError naming field) non-finite or non-positive
-  // lengths, twists ≡ 0 mod π (a planar or spherical 4R, not a Bennett linkage), α = β (then a = b
+  // From link lengths and twists; refuses (InputError naming the argument: a, alpha, b or beta)
+  // non-finite or non-positive lengths, twists ≡ 0 mod π (a planar or spherical 4R, not a Bennett linkage), α = β (then a = b
   // and the loop is folded: V lies on G), and a violation of eq. (2.2) beyond tol.
   static BennettLinkage from_parameters(double a, double alpha, double b, double beta,
                                         const RigidTransform& base = RigidTransform::identity(),
-                                        double tol = kDefaultTolerance, const std::string& field = "bennett");
+                                        double tol = kDefaultTolerance);
   // From two RR dyads at position 1: fixed G with moving W, fixed H with moving V (world lines).
   // The senses of V and H are adopted so that opposite twists agree; refuses consecutive axes that
   // are parallel or meet, non-zero joint offsets, unequal opposite links or twists and a violation
-  // of eq. (2.2), each beyond tol (relative to the largest length).
+  // of eq. (2.2), each beyond tol (relative to the largest length). InputError names the joint
+  // argument (g, w, h or v) to blame.
   static BennettLinkage from_dyads(const Line& g, const Line& w, const Line& h, const Line& v,
-                                   double tol = kDefaultTolerance, const std::string& field = "dyads");
+                                   double tol = kDefaultTolerance);
   // From the Bennett tetrahedron in Modified Yu's coordinates (a, b, c, κ): G, W by eqs. (4.18)-
   // (4.19), H, V by the second dyad (b, a, −c, 2π − κ); yu_to_world places the tetrahedron.
   static BennettLinkage from_tetrahedron(const BennettTetrahedron& t,

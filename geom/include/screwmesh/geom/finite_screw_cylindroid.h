@@ -22,12 +22,11 @@ class FiniteScrewCylindroid {
  public:
   // g1, g2: directions of the line in places 1 and 2 (non-zero; normalized here); v1, v2: the
   // point on it in both places (length unit), all in any world frame. Refuses (InputError naming
-  // field_prefix + ".g1" etc.) non-finite or zero input, g2 parallel to g1 within
+  // the argument, "g1" … "v2") non-finite or zero input, g2 parallel to g1 within
   // kParallelTolerance (the screw axes are then parallel lines, no nodal line) and the identity.
   // Antiparallel g2 = −g1 and a fixed point v1 = v2 are accepted: their limiting cylindroids are
   // flat pencils of lines.
-  FiniteScrewCylindroid(const Vec3& g1, const Vec3& v1, const Vec3& g2, const Vec3& v2,
-                        const std::string& field_prefix = "");
+  FiniteScrewCylindroid(const Vec3& g1, const Vec3& v1, const Vec3& g2, const Vec3& v2);
 
   // sin β below this (radians, about half the angle between g1 and g2) is "parallel".
   static constexpr double kParallelTolerance = 1e-9;

@@ -22,11 +22,10 @@ struct RigidTransform {
   static RigidTransform from_matrix(const Mat4& m) {
     return {m.topLeftCorner<3, 3>(), m.topRightCorner<3, 1>()};
   }
-  // From a 4×4 matrix given by a user: refuses (InputError naming field) a matrix with a
+  // From a 4×4 matrix given by a user: refuses (InputError naming "m") a matrix with a
   // non-finite entry, a last row other than [0,0,0,1], R not orthonormal within tol (max-norm of
   // RᵀR − I), or det R < 0. An accepted R is projected onto the nearest rotation.
-  static RigidTransform from_matrix_checked(const Mat4& m, const std::string& field,
-                                            double tol = 1e-6);
+  static RigidTransform from_matrix_checked(const Mat4& m, double tol = 1e-6);
 
   Mat4 matrix() const;
   RigidTransform inverse() const { return {rotation.transpose(), -(rotation.transpose() * translation)}; }

@@ -46,13 +46,12 @@ struct RRSynthesis {
 };
 
 // Synthesis from three positions (moving frame → world, ERRATA: D_1i = P_i · P_1⁻¹). Refuses with
-// InputError naming field (e.g. "positions[2]") equal positions, pure translations between two
+// InputError naming the argument (e.g. "positions[2]") equal positions, pure translations between two
 // positions, parallel relative screws, zero slide between two positions, and tasks with no
 // isolated real solution.
-RRSynthesis synthesize_rr(const std::array<RigidTransform, 3>& positions,
-                          const std::string& field = "positions");
-// Synthesis from the relative displacement screws S12, S13 (world frame).
-RRSynthesis synthesize_rr(const FiniteScrew& s12, const FiniteScrew& s13,
-                          const std::string& field = "relative_screws");
+RRSynthesis synthesize_rr(const std::array<RigidTransform, 3>& positions);
+// Synthesis from the relative displacement screws S12, S13 (world frame); InputError names "s12"
+// or "s13".
+RRSynthesis synthesize_rr(const FiniteScrew& s12, const FiniteScrew& s13);
 
 }  // namespace screwmesh::geom

@@ -39,11 +39,11 @@ struct TwoScrewCylindroid {
   // sin δ below this is read as parallel axes (the feet of the common normal lose every digit).
   static constexpr double kMinSinDelta = 1e-9;
 
-  // The cylindroid of two screws. Refuses (InputError naming field, then "[1]") parallel or
-  // antiparallel axes — their 2-system holds a pure translation and has no principal axes or
-  // nodal line — and identical screws (a 1-system); and non-finite or zero input.
-  static TwoScrewCylindroid from_screws(const Screw& a, const Screw& b,
-                                        const std::string& field = "screws");
+  // The cylindroid of the pair of screws (a, b). Refuses (InputError naming "screws[0]" for a,
+  // "screws[1]" for b) parallel or antiparallel axes — their 2-system holds a pure translation and
+  // has no principal axes or nodal line — and identical screws (a 1-system); and non-finite or
+  // zero input.
+  static TwoScrewCylindroid from_screws(const Screw& a, const Screw& b);
 
   // Unit vectors of the frames, world coordinates.
   Vec3 nodal_direction() const { return principal_frame.rotation.col(2); }  // Z

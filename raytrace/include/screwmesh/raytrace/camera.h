@@ -3,6 +3,7 @@
 // (world z up) and automatic framing of a set of points.
 #include <span>
 #include <string>
+#include <vector>
 
 #include "screwmesh/geom/vec.h"
 
@@ -23,8 +24,10 @@ struct View {
   static View front() { return {-Vec3::UnitY(), Vec3::UnitZ()}; }
   static View side() { return {Vec3::UnitX(), Vec3::UnitZ()}; }
   static View top() { return {Vec3::UnitZ(), Vec3::UnitY()}; }
-  // A view named "isometric", "front", "side" or "top"; InputError(field) for any other name.
-  static View named(const std::string& name, const std::string& field = "view");
+  // The named views, in the order docs/spec.md lists them: isometric, front, top, side.
+  static const std::vector<std::string>& names();
+  // The view of one of names(); InputError("view") for any other name.
+  static View named(const std::string& name);
   // Looking from direction `toward_eye` (any non-zero length) with `up` drawn upward.
   static View from(const Vec3& toward_eye, const Vec3& up = Vec3::UnitZ());
 };

@@ -40,8 +40,9 @@ struct BennettLinkParts {
 
 // The parts for the joint axes of one pose (world, input length unit; axis i is joint i).
 // Throws core::InputError("joint_axes[i]", …) for a non-finite axis, two consecutive axes that are
-// parallel or meet (a link needs skew axes), and ("link_parts", …) for options that leave no wall
-// around a hole or no room for a bar.
+// parallel or meet (a link needs skew axes), and, naming the member of options, ("clearance", …)
+// for a negative clearance or one that leaves no wall around a hole, ("bar_radius", …) for a bar
+// too thick for its boss and ("boss_radius", …) for bosses that overlap on the shortest link.
 BennettLinkParts bennett_link_parts(const std::array<geom::Line, 4>& joint_axes,
                                     const LinkPartOptions& options = {});
 

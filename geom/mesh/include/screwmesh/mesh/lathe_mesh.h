@@ -14,7 +14,9 @@ namespace screwmesh::mesh {
 // left). Either it starts and ends on the axis (r = 0 exactly at both ends and nowhere else: a
 // solid of genus 0, the end points become poles) or it lies off the axis (r > 0 everywhere) and
 // is closed by joining its last point to its first (a ring, genus 1). Profile points must be
-// distinct and the profile simple; the result is then a valid solid.
+// distinct and the profile simple; the result is then a valid solid. Throws core::InputError
+// naming the argument: "axis" (not a unit vector), "segments" (< 3), "profile" (fewer than 3
+// points, or on the axis at one end only), "profile[k]" (r ≤ 0 at a point that is not a pole).
 core::TriangleMesh lathe_mesh(const geom::Vec3& origin, const geom::Vec3& axis,
                               const std::vector<std::array<double, 2>>& profile, int segments,
                               double phase = 0.0);

@@ -28,7 +28,7 @@ struct ThetaSweep {
 
 // Samples θ over [begin, end] (radians; samples ≥ 2), poses the parts with axes_at(θ) and tests
 // every pair of links. When [begin, end] is a full turn, a free run across the seam is reported
-// once, with θ_b past 2π.
+// once, with θ_b past 2π. Throws core::InputError naming "samples" (< 2) or "end" (not > begin).
 ThetaSweep collision_free_theta(const BennettLinkParts& parts, const JointAxesAt& axes_at, int samples,
                                 double begin = 0.0, double end = 2 * M_PI);
 

@@ -10,6 +10,8 @@ namespace screwmesh::mesh {
 // first meridian at `phase` (rad) from any_perpendicular(pole) (a lathe_mesh). Booleans want
 // their operands in general position: a caller fusing the sphere with other lathes turns its
 // poles and meridians away from theirs. sphere_segments(radius, chordal_error) gives segments.
+// Throws core::InputError naming the argument: "radius" (not a finite length > 0), "segments"
+// (odd or < 4), "pole" (not a unit vector).
 core::TriangleMesh sphere_mesh(const geom::Vec3& center, double radius, int segments,
                                const geom::Vec3& pole = geom::Vec3::UnitZ(), double phase = 0.0);
 

@@ -9,14 +9,15 @@
 namespace screwmesh::mesh {
 
 // The solid tetrahedron with the given vertices (mm), oriented outward whatever their order.
-// Throws core::InputError("tetrahedron", …) when the vertices are (nearly) coplanar:
-// |volume| ≤ 1e-9 · (longest edge)³.
+// Throws core::InputError("vertices[i]", …) for a vertex that is not finite and ("vertices", …)
+// when the vertices are (nearly) coplanar: |volume| ≤ 1e-9 · (longest edge)³.
 core::TriangleMesh tetrahedron_solid(const std::array<geom::Vec3, 4>& vertices);
 
 // The six edges as rods of rod_radius (mm), fused at the vertices with node spheres of
 // tetrahedron_node_radius (mm), tessellated within chordal_error (mm); one valid closed solid of
-// genus 3 (CGAL corefinement union). Throws core::InputError("tetrahedron", …) when an edge is
-// not longer than the radii of its two nodes.
+// genus 3 (CGAL corefinement union). Throws core::InputError naming the argument: "vertices[i]"
+// (not finite), "rod_radius" and "chordal_error" (not a finite length > 0), "node_radius_ratio"
+// (< 1), and "rod_radius" when an edge is not longer than the radii of its two nodes.
 core::TriangleMesh tetrahedron_frame(const std::array<geom::Vec3, 4>& vertices, double rod_radius,
                                      double chordal_error, double node_radius_ratio = 1.35);
 

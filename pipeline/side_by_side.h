@@ -6,7 +6,7 @@
 
 #include <tbb/parallel_invoke.h>
 
-namespace screwmesh::cli {
+namespace screwmesh::pipeline {
 
 template <class First, class Second>
 void side_by_side(First&& first, Second&& second) {
@@ -30,4 +30,4 @@ void side_by_side(First&& first, Second&& second) {
     if (e) std::rethrow_exception(e);
 }
 
-}  // namespace screwmesh::cli
+}  // namespace screwmesh::pipeline

@@ -1,0 +1,30 @@
+#pragma once
+// build_model: the geometry stage of a job — task and options in, numbers, solids and scenes out.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "screwmesh/pipeline/model.h"
+#include "screwmesh/pipeline/task.h"
+
+namespace screwmesh::pipeline {
+
+// How the solids are sized and tessellated (docs/spec.md); the names are the spec's.
+struct ModelOptions {
+  std::string description;
+  std::vector<std::string> solids;  // names from solid_names(), each one the task kind can make
+  double scale_mm = 0.0;            // millimetres per input length unit; 0: sized from the geometry
+  double thickness_mm = 1.2;        // wall of the printable cylindroid solid
+  double clearance_mm = 0.3;        // radial joint clearance of the link parts
+  double chordal_error_mm = 0.05;   // tessellation tolerance
+  double assembly_angle_deg = NAN;  // input angle θ of the assembly pose; NaN: the middle of the
+                                    // widest collision-free range
+  bool links_shown = false;         // a figure draws the links: make them even when no solid asks
+};
+
+// The model of task. Throws core::InputError naming the argument: "task" (or "task.g1",
+// "task.positions[2]", "task.s13": a member of the task) for a task that has no such geometry,
+// an option's name ("scale_mm", "solids", …) for options beyond docs/spec.md's limits.
+Model build_model(const Task& task, const ModelOptions& options);
+
+}  // namespace screwmesh::pipeline

@@ -1,0 +1,51 @@
+#pragma once
+// Model: what the geometry stage of a job computes from its task — the numbers of the report,
+// the solids to export, and the scenes its figures can show — as typed values.
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "screwmesh/core/part.h"
+#include "screwmesh/geom/finite_screw_cylindroid.h"
+#include "screwmesh/geom/rr_synthesis.h"
+#include "screwmesh/geom/two_screw_cylindroid.h"
+#include "screwmesh/raytrace/figure.h"
+
+namespace screwmesh::pipeline {
+
+// The assembly's motion as the collision sweep found it: input angles θ from the build pose
+// (position 1), in degrees.
+struct AssemblyReport {
+  std::size_t samples = 0;                                  // angles tried over one turn
+  bool full_turn = false;                                   // free at every one
+  std::vector<std::array<double, 2>> collision_free_ranges_deg;
+  double input_angle_deg = 0.0;                             // the pose of the assembly's files
+};
+
+// The exact numbers of a job, in the input's length unit (report.json).
+struct Report {
+  std::string task_kind;
+  std::string description;
+  double scale_mm = 1.0;  // millimetres per input length unit
+  std::optional<geom::FiniteScrewCylindroid> line_displacement;  // task line_displacement
+  std::optional<geom::TwoScrewCylindroid> screws;                // task screws
+  std::optional<geom::RRSynthesis> synthesis;                    // tasks positions, relative_screws
+  std::optional<AssemblyReport> assembly;                        // when the assembly is made
+};
+
+struct Model {
+  Report report;
+  std::vector<core::Part> parts;     // the solids, in millimetres, each checked and exported alone
+  std::vector<core::Part> assembly;  // when not empty: parts checked and exported together as "assembly"
+  // Figure scenes by preset name: geometry, lines and view; the job adds size and look.
+  std::map<std::string, raytrace::Figure> scenes;
+  // Presets that move, by name: the scene at input angle θ (radians from the build pose); a
+  // figure with "frames" renders one per step of the cycle as an image sequence.
+  std::map<std::string, std::function<raytrace::Figure(double theta)>> motions;
+};
+
+}  // namespace screwmesh::pipeline

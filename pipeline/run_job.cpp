@@ -1,0 +1,168 @@
+// run_job: model → mesh files and figures, side by side.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <sstream>
+
+#include <tbb/parallel_for.h>
+
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/export/write_mesh.h"
+#include "screwmesh/export/write_part_files.h"
+#include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/pipeline/job.h"
+#include "screwmesh/raytrace/figure.h"
+#include "side_by_side.h"
+
+namespace screwmesh::pipeline {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Why the part is not a valid solid, or "" when it is.
+std::string invalidity(const core::Part& part) {
+  const mesh::MeshValidity v = mesh::check_mesh(part.mesh);
+  if (v.closed && v.manifold && v.outward && !v.self_intersecting && v.volume > 0.0 && v.degenerate_faces == 0)
+    return "";
+  std::ostringstream why;
+  why << "part " << part.name << ": invalid mesh (closed " << v.closed << ", manifold " << v.manifold
+      << ", outward " << v.outward << ", self-intersecting " << v.self_intersecting << ", volume "
+      << v.volume << ")";
+  return why.str();
+}
+
+// Checks every part (in parallel) and refuses the first invalid one in the model's order, so
+// that the message does not depend on which thread finished first.
+void require_valid(const Model& model) {
+  std::vector<const core::Part*> all;
+  for (const auto* list : {&model.parts, &model.assembly})
+    for (const core::Part& p : *list) all.push_back(&p);
+  std::vector<std::string> why(all.size());
+  tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) { why[i] = invalidity(*all[i]); });
+  for (const std::string& w : why)
+    if (!w.empty()) throw InvalidMeshError(w);
+}
+
+// Every solid checked, then written in every format.
+std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const fs::path& root) {
+  require_valid(model);
+  export_::AtomicOutput out;
+  std::vector<MeshOutput> rows;
+  for (const auto& w : export_::write_part_files(model.parts, root, job.formats, out))
+    rows.push_back({fs::relative(w.path, root), w.part, w.format, w.triangles});
+  if (!model.assembly.empty()) {
+    for (const export_::MeshFormat f : job.formats) {
+      const fs::path path = root / export_::file_name("assembly", f);
+      rows.push_back({fs::relative(path, root), "assembly", f, export_::write_mesh(model.assembly, path, f, out)});
+    }
+  }
+  out.commit();
+  return rows;
+}
+
+std::string figure_field(std::size_t i) { return "figures[" + std::to_string(i) + "]"; }
+
+// Refuses a preset the model has neither as a scene nor as a motion, listing those it has.
+[[noreturn]] void refuse_preset(const FigureRequest& f, const Model& model, const std::string& field) {
+  std::string known = "parts";
+  for (const auto& [name, scene] : model.scenes) known += ", " + name;
+  for (const auto& [name, motion] : model.motions)
+    if (!model.scenes.count(name)) known += ", " + name;
+  throw core::InputError(field + ".preset", "\"" + f.preset + "\" is not one of " + known);
+}
+
+// The scene a preset shows: one the geometry stage made, or "parts" (every solid).
+raytrace::Figure scene_for(const FigureRequest& f, const Model& model, const std::string& field) {
+  if (const auto it = model.scenes.find(f.preset); it != model.scenes.end()) return it->second;
+  if (f.preset != "parts") refuse_preset(f, model, field);
+  raytrace::Figure fig;
+  fig.parts = model.parts;
+  fig.parts.insert(fig.parts.end(), model.assembly.begin(), model.assembly.end());
+  return fig;
+}
+
+// The request's size and look on a preset's scene; its view unless the request names one.
+raytrace::Figure styled(raytrace::Figure fig, const FigureRequest& f) {
+  if (f.view) fig.view = *f.view;
+  fig.options.width = f.width;
+  fig.options.height = f.height;
+  fig.options.samples_per_pixel = f.samples;
+  fig.options.background = f.transparent ? raytrace::Background::transparent : raytrace::Background::white;
+  return fig;
+}
+
+// A motion's frames at equal steps of the input angle over one turn, from the build pose.
+std::vector<raytrace::Figure> sequence_frames(const FigureRequest& f, int frames,
+                                              const std::function<raytrace::Figure(double)>& motion) {
+  std::vector<raytrace::Figure> out;
+  for (int k = 0; k < frames; ++k) out.push_back(styled(motion(2.0 * M_PI * k / frames), f));
+  return out;
+}
+
+// A preset that only moves renders this many frames unless the request says.
+constexpr int kDefaultFrames = 24;
+
+// Each figure (a sequence counts as one) calls figure_done when its files are written.
+std::vector<FigureOutput> figure_stage(const Job& job, const Model& model, const fs::path& root,
+                                       const std::function<void()>& figure_done) {
+  std::vector<FigureOutput> rows;
+  const fs::path dir = root / "figures";
+  const auto row = [&](const fs::path& path, const FigureRequest& f) {
+    rows.push_back({fs::relative(path, root), f.width, f.height});
+  };
+  if (!job.figures.empty()) fs::create_directories(dir);
+  for (std::size_t i = 0; i < job.figures.size(); ++i) {
+    const FigureRequest& f = job.figures[i];
+    const std::string field = figure_field(i);
+    const bool still = model.scenes.count(f.preset) || f.preset == "parts";
+    const auto motion = model.motions.find(f.preset);
+    if (still && f.frames == 0) {  // a still unless frames are asked for
+      const fs::path path = dir / (f.name + ".png");
+      raytrace::write_figure(styled(scene_for(f, model, field), f), path);
+      row(path, f);
+    } else if (motion != model.motions.end()) {  // a preset that only moves is a sequence anyway
+      const int frames = f.frames > 0 ? f.frames : kDefaultFrames;
+      for (const fs::path& path : raytrace::write_sequence(sequence_frames(f, frames, motion->second), dir, f.name))
+        row(path, f);
+    } else if (still) {
+      throw core::InputError(field + ".frames", "preset \"" + f.preset + "\" does not move");
+    } else {
+      refuse_preset(f, model, field);
+    }
+    figure_done();
+  }
+  return rows;
+}
+
+}  // namespace
+
+bool preset_shows_links(const std::string& preset) {
+  static const std::vector<std::string> kLinkFigures = {"bennett-linkage", "bennett-motion", "perez-gracia-fig6.2",
+                                                        "perez-gracia-fig6.4", "perez-gracia-fig6.5"};
+  return std::count(kLinkFigures.begin(), kLinkFigures.end(), preset) > 0;
+}
+
+JobFiles run_job(const Job& job, const fs::path& dir, const JobProgress& progress) {
+  const double steps = 2.0 + double(job.figures.size());
+  std::atomic<int> done{0};  // the export and figure stages step from two threads
+  const auto step = [&] {
+    const int d = ++done;
+    if (progress) progress(d / steps);
+  };
+  ModelOptions options = job.model;
+  for (const FigureRequest& f : job.figures) options.links_shown = options.links_shown || preset_shows_links(f.preset);
+  JobFiles files{build_model(job.task, options), {}, {}};
+  step();
+  // The files and the figures at once: each stage is parallel inside, and side by side they
+  // keep both cores busy through each other's serial parts.
+  side_by_side(
+      [&] {
+        files.meshes = export_stage(job, files.model, dir);
+        step();
+      },
+      [&] { files.figures = figure_stage(job, files.model, dir, step); });
+  return files;
+}
+
+}  // namespace screwmesh::pipeline

@@ -1,0 +1,196 @@
+// The geometry stage for the three-position tasks: synthesis → Bennett linkage → its cylindroid,
+// tetrahedron and link parts, with the figures of Perez Gracia Figs. 2.6, 3.1, 3.2, 4.5, 6.1-6.5.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "model_scale.h"
+#include "model_stages.h"
+#include "screwmesh/geom/bennett_linkage.h"
+#include "screwmesh/mesh/bennett_link_parts.h"
+#include "screwmesh/mesh/conoid_solid.h"
+#include "screwmesh/mesh/cylindroid_surface.h"
+#include "screwmesh/mesh/link_collisions.h"
+#include "screwmesh/mesh/ruled_surface_mesh.h"
+#include "screwmesh/mesh/tetrahedron_solid.h"
+#include "screwmesh/figures/figure_palette.h"
+#include "screwmesh/figures/perez_gracia_figures.h"
+#include "side_by_side.h"
+#include "task_errors.h"
+
+namespace screwmesh::pipeline {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+const figures::FigurePalette kPalette;  // the parts' colours, as the figures show them
+
+geom::Line scaled(const geom::Line& l, double k) { return {l.direction, k * l.moment}; }
+
+bool wants(const ModelOptions& o, const char* solid) { return std::count(o.solids.begin(), o.solids.end(), solid) > 0; }
+
+std::vector<core::Part> link_parts(const std::array<core::TriangleMesh, 4>& links) {
+  std::vector<core::Part> out;
+  for (int i = 0; i < 4; ++i) out.push_back({"link-" + std::to_string(i + 1), links[i], kPalette.links[i]});
+  return out;
+}
+
+// The coupler's cylindroid (of S12 and S13) as a surface of the model, in mm.
+mesh::RuledSurface cylindroid_of(const geom::TwoScrewCylindroid& c, double scale, double reach) {
+  const geom::RigidTransform frame{c.principal_frame.rotation, scale * c.principal_frame.translation};
+  return mesh::cylindroid_surface(frame, scale * c.amplitude, -0.5 * M_PI, 0.5 * M_PI, -reach, reach);
+}
+
+// The collision-free input angles of the assembly (relative to the build pose), in degrees;
+// input_angle_deg gets the middle of the widest free range.
+AssemblyReport collision_report(const mesh::BennettLinkParts& parts, const geom::BennettLinkage& linkage) {
+  const double ref = linkage.reference_angle;
+  const auto sweep = mesh::collision_free_theta(
+      parts, [&](double theta) { return linkage.at(ref + theta).axes; }, 36, 0.0, 2.0 * M_PI);
+  AssemblyReport r;
+  r.samples = sweep.theta.size();
+  r.full_turn = sweep.full_turn;
+  double widest = -1.0;
+  for (const auto& f : sweep.free_ranges) {
+    r.collision_free_ranges_deg.push_back({f[0] / kDeg, f[1] / kDeg});
+    if (f[1] - f[0] > widest) { widest = f[1] - f[0]; r.input_angle_deg = 0.5 * (f[0] + f[1]) / kDeg; }
+  }
+  return r;
+}
+
+// The linkage, in millimetres, and what it was built from.
+struct Linkage {
+  geom::BennettLinkage linkage;
+  double size = 0.0;   // the longest link, mm
+  double scale = 1.0;  // mm per input unit
+};
+
+// The Bennett linkage of the two dyads, scaled to the model (mm).
+Linkage scaled_linkage(const geom::RRSynthesis& syn, const ModelOptions& options) {
+  const auto& d1 = syn.dyads[0].world, &d2 = syn.dyads[1].world;
+  // The synthesis found the dyads; that they form no Bennett linkage is the task's doing.
+  const auto unit = from_task([&] {
+    try {
+      return geom::BennettLinkage::from_dyads(d1.fixed_axis, d1.moving_axis, d2.fixed_axis, d2.moving_axis, 1e-7);
+    } catch (const core::InputError& e) {
+      throw core::InputError("", e.reason);
+    }
+  });
+  const double k = model_scale(options, 2.0 * std::max(unit.a, unit.b));
+  auto linkage = from_task([&] {
+    try {
+      return geom::BennettLinkage::from_dyads(scaled(d1.fixed_axis, k), scaled(d1.moving_axis, k),
+                                              scaled(d2.fixed_axis, k), scaled(d2.moving_axis, k), 1e-7);
+    } catch (const core::InputError& e) {
+      throw core::InputError("", e.reason);
+    }
+  });
+  return {std::move(linkage), k * std::max(unit.a, unit.b), k};
+}
+
+// The figures of Perez Gracia Figs. 2.6, 3.1, 3.2, 4.5, 6.1-6.5 (and the older names of three of
+// them), and the linkage's motion. `size` is the longest link (mm).
+void add_figures(Model& m, const geom::RRSynthesis& syn, const Linkage& l, const mesh::RuledSurface& surface,
+                 const mesh::BennettLinkParts& links, const std::array<core::TriangleMesh, 4>& posed_links,
+                 const geom::BennettPose& assembled, double chordal_error) {
+  const double reach = 1.2 * l.size;
+  const geom::BennettLinkage& linkage = l.linkage;
+  const geom::BennettPose pose = linkage.at(linkage.reference_angle);
+  const geom::TwoScrewCylindroid c = scaled_cylindroid(syn.cylindroid, l.scale);
+  const core::TriangleMesh shown = mesh::ruled_surface_mesh(surface, chordal_error);
+  const std::vector<core::Part> posed = links.links[0].empty() ? std::vector<core::Part>{} : link_parts(posed_links);
+  using namespace figures;
+  auto& s = m.scenes;
+  s["perez-gracia-fig2.6"] = constraint_manifold_figure(linkage, c, shown, reach);
+  s["perez-gracia-fig3.1"] = two_screw_cylindroid_figure(c, shown, reach);
+  s["perez-gracia-fig3.2"] = principal_axes_figure(c, shown, reach);
+  s["perez-gracia-fig4.5"] = s["tetrahedron"] = tetrahedron_figure(pose, c, mesh::tetrahedron_solid(pose.feet), reach);
+  s["perez-gracia-fig6.1"] = joint_axes_and_screws_figure(pose, c, reach);
+  s["perez-gracia-fig6.2"] = s["perez-gracia-fig6.4"] = s["bennett-linkage"] =
+      bennett_linkage_figure(assembled, posed, c, reach);
+  s["perez-gracia-fig6.3"] = s["cylindroid"] = linkage_cylindroid_figure(pose, c, shown, {}, reach);
+  s["perez-gracia-fig6.5"] = linkage_cylindroid_figure(assembled, c, shown, posed, reach);
+  // The motion through the whole cycle, from the build pose; links that collide are drawn as
+  // they are (docs/spec.md).
+  const auto parts = std::make_shared<const mesh::BennettLinkParts>(links);
+  const auto linkage_at = [linkage, parts, c, reach](double theta) {
+    const geom::BennettPose p = linkage.at(linkage.reference_angle + theta);
+    const bool solid = !parts->links[0].empty();
+    raytrace::Figure f = bennett_linkage_figure(
+        p, solid ? link_parts(mesh::posed_links(*parts, p.axes)) : std::vector<core::Part>{}, c, reach);
+    f.name = "bennett-motion";
+    return f;
+  };
+  for (const char* name : {"bennett-motion", "bennett-linkage", "perez-gracia-fig6.2", "perez-gracia-fig6.4"})
+    m.motions[name] = linkage_at;
+}
+
+// The solids the options name, in their order.
+void add_solids(Model& m, const ModelOptions& options, const geom::BennettPose& pose, double size,
+                const core::TriangleMesh& cylindroid_solid, const mesh::BennettLinkParts& links,
+                const std::array<core::TriangleMesh, 4>& posed) {
+  const double rod = std::max(0.012 * size, 0.6);
+  for (const std::string& solid : options.solids) {
+    if (solid == "cylindroid") {
+      m.parts.push_back({"cylindroid", cylindroid_solid, kPalette.surface});
+    } else if (solid == "tetrahedron") {
+      m.parts.push_back({"tetrahedron", mesh::tetrahedron_solid(pose.feet), kPalette.tetrahedron});
+    } else if (solid == "tetrahedron-frame") {
+      m.parts.push_back({"tetrahedron-frame", mesh::tetrahedron_frame(pose.feet, rod, options.chordal_error_mm),
+                         kPalette.tetrahedron});
+    } else if (solid == "links") {
+      for (auto& p : link_parts(links.links)) m.parts.push_back(std::move(p));
+    } else if (solid == "assembly") {
+      m.assembly = link_parts(posed);
+    } else {
+      throw core::InputError("solids", "\"" + solid + "\" needs a cylindroid task");
+    }
+  }
+}
+
+}  // namespace
+
+Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options) {
+  Model m;
+  m.report.synthesis = syn;
+  const Linkage l = scaled_linkage(syn, options);
+  m.report.scale_mm = l.scale;
+  const geom::BennettPose pose = l.linkage.at(l.linkage.reference_angle);
+  const mesh::RuledSurface surface = cylindroid_of(syn.cylindroid, l.scale, 1.5 * l.size);
+
+  mesh::LinkPartOptions lo;
+  lo.scale = 1.0;  // the axes are in mm already
+  lo.clearance = options.clearance_mm;
+  lo.chordal_error = options.chordal_error_mm;
+  const bool want_links = wants(options, "links") || wants(options, "assembly") || options.links_shown;
+  mesh::BennettLinkParts links;
+  AssemblyReport sweep;
+  core::TriangleMesh cylindroid_solid;
+  // The links with their collision sweep, and the cylindroid's solid: independent, so side by side.
+  side_by_side(
+      [&] {
+        if (!want_links) return;
+        links = mesh::bennett_link_parts(pose.axes, lo);
+        sweep = collision_report(links, l.linkage);
+      },
+      [&] {
+        if (!wants(options, "cylindroid")) return;
+        mesh::SolidOptions o;
+        o.thickness = options.thickness_mm;
+        o.chordal_error = options.chordal_error_mm;
+        cylindroid_solid = mesh::conoid_solid(surface, mesh::cylindroid_nodal_line(surface.frame), o);
+      });
+  const double angle_deg = std::isnan(options.assembly_angle_deg) ? (want_links ? sweep.input_angle_deg : 0.0)
+                                                                  : options.assembly_angle_deg;
+  const geom::BennettPose assembled = l.linkage.at(l.linkage.reference_angle + angle_deg * kDeg);
+  const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<core::TriangleMesh, 4>{};
+  add_solids(m, options, pose, l.size, cylindroid_solid, links, posed);
+  if (wants(options, "assembly")) {
+    sweep.input_angle_deg = angle_deg;  // from the build pose (position 1)
+    m.report.assembly = sweep;
+  }
+  add_figures(m, syn, l, surface, links, posed, assembled, options.chordal_error_mm);
+  return m;
+}
+
+}  // namespace screwmesh::pipeline

@@ -1,0 +1,26 @@
+#include "screwmesh/pipeline/task.h"
+
+namespace screwmesh::pipeline {
+
+const std::vector<TaskKind>& task_kinds() {
+  static const std::vector<std::string_view> kSynthesis = {"cylindroid", "tetrahedron", "tetrahedron-frame", "links",
+                                                           "assembly"};
+  static const std::vector<std::string_view> kCylindroid = {"cylindroid", "cylindroid-strings"};
+  static const std::vector<TaskKind> kinds = {
+      {"positions", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly"}},
+      {"relative_screws", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly"}},
+      {"line_displacement", kCylindroid, kCylindroid},
+      {"screws", kCylindroid, kCylindroid},
+  };
+  return kinds;
+}
+
+const std::vector<std::string_view>& solid_names() {
+  static const std::vector<std::string_view> names = {"cylindroid", "cylindroid-strings", "tetrahedron",
+                                                      "tetrahedron-frame", "links", "assembly"};
+  return names;
+}
+
+const TaskKind& kind_of(const Task& t) { return task_kinds()[t.index()]; }
+
+}  // namespace screwmesh::pipeline

@@ -76,6 +76,48 @@ Integrator::Integrator(const Scene::Impl& scene, const Camera& camera,
 }
 
 template <int W>
+Vec3f Integrator::surface_at(const RTCRayHitNt<W>& rh, int i, Vec3f dir, SurfaceLanes<W>& s) const {
+  const SceneObject& o = scene_.objects[rh.hit.geomID[i]];
+  const unsigned prim = rh.hit.primID[i];
+  const TriangleHit hit = measure_hit(o, prim, {rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]},
+                                      dir, rh.ray.tfar[i]);
+  Vec3f ng = hit.ng;
+  if (dot(ng, dir) > 0) ng = -ng;  // two-sided: open surfaces are seen from both sides
+  if (o.is_tubes) {
+    const std::uint32_t segment = o.triangle_segment[prim];
+    const float* c = &o.line_colors[3 * o.segment_line[segment]];
+    s.albedo[i] = {c[0], c[1], c[2]};
+    s.position[i] = on_tube(o, segment, hit.p, epsilon_, s.normal[i]);
+    return s.normal[i];  // the exact tube's: its facets must not cut the light off
+  }
+  s.albedo[i] = {o.color[0], o.color[1], o.color[2]};
+  Vec3f n = normalize(corner_normal(o, prim, hit.u, hit.v));
+  if (dot(n, ng) < 0) n = -n;
+  s.normal[i] = n;
+  s.position[i] = hit.p + epsilon_ * ng;
+  return ng;
+}
+
+template <int W>
+void Integrator::key_light(Sample2 ls, Vec3f dir, Vec3f ng, int i, SurfaceLanes<W>& s,
+                           OccludedPacket<W>& shadow) const {
+  // A direction in the key light's cone (uniform on the disc of its tangent plane).
+  const float r = light_tan_ * std::sqrt(ls.u);
+  float cphi, sphi;
+  unit_circle(ls.v, cphi, sphi);
+  const Vec3f l = normalize(light_ + (r * cphi) * light_t1_ + (r * sphi) * light_t2_);
+  const Vec3f n = s.normal[i];
+  const float ndotl = dot(n, l);
+  s.key[i] = ndotl > 0 && dot(ng, l) > 0 ? ndotl : 0.0f;
+  const Vec3f h = normalize(l + -dir);  // Blinn-Phong half vector
+  s.specular[i] = s.key[i] > 0 ? shininess_lobe(std::max(dot(n, h), 0.0f)) : 0.0f;
+  if (s.key[i] > 0 && options_.shadows) {
+    shadow.valid[i] = -1;
+    set_ray<W>(shadow.ray, i, s.position[i], l, kInf);
+  }
+}
+
+template <int W>
 void Integrator::surface(const IntersectPacket<W>& camera, const PixelSampler* samplers,
                          std::uint32_t index, SurfaceLanes<W>& s, OccludedPacket<W>& shadow) const {
   const RTCRayHitNt<W>& rh = camera.rayhit;
@@ -83,42 +125,8 @@ void Integrator::surface(const IntersectPacket<W>& camera, const PixelSampler* s
     s.hit[i] = camera.valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
     if (!s.hit[i]) continue;
     const Vec3f dir{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
-    const SceneObject& o = scene_.objects[rh.hit.geomID[i]];
-    const unsigned prim = rh.hit.primID[i];
-    const TriangleHit hit = measure_hit(o, prim, {rh.ray.org_x[i], rh.ray.org_y[i], rh.ray.org_z[i]},
-                                        dir, rh.ray.tfar[i]);
-    Vec3f ng = hit.ng;
-    if (dot(ng, dir) > 0) ng = -ng;  // two-sided: open surfaces are seen from both sides
-    const Vec3f p = hit.p;
-    if (o.is_tubes) {
-      const std::uint32_t segment = o.triangle_segment[prim];
-      const float* c = &o.line_colors[3 * o.segment_line[segment]];
-      s.albedo[i] = {c[0], c[1], c[2]};
-      s.position[i] = on_tube(o, segment, p, epsilon_, s.normal[i]);
-    } else {
-      s.albedo[i] = {o.color[0], o.color[1], o.color[2]};
-      Vec3f n = normalize(corner_normal(o, prim, hit.u, hit.v));
-      if (dot(n, ng) < 0) n = -n;
-      s.normal[i] = n;
-      s.position[i] = p + epsilon_ * ng;
-    }
-    const Vec3f n = s.normal[i];
-    if (o.is_tubes) ng = n;
-
-    // A direction in the key light's cone (uniform on the disc of its tangent plane).
-    const Sample2 ls = samplers[i].get(index, 1);
-    const float r = light_tan_ * std::sqrt(ls.u);
-    float cphi, sphi;
-    unit_circle(ls.v, cphi, sphi);
-    const Vec3f l = normalize(light_ + (r * cphi) * light_t1_ + (r * sphi) * light_t2_);
-    const float ndotl = dot(n, l);
-    s.key[i] = ndotl > 0 && dot(ng, l) > 0 ? ndotl : 0.0f;
-    const Vec3f h = normalize(l + -dir);  // Blinn-Phong half vector
-    s.specular[i] = s.key[i] > 0 ? shininess_lobe(std::max(dot(n, h), 0.0f)) : 0.0f;
-    if (s.key[i] > 0 && options_.shadows) {
-      shadow.valid[i] = -1;
-      set_ray<W>(shadow.ray, i, s.position[i], l, kInf);
-    }
+    const Vec3f ng = surface_at<W>(rh, i, dir, s);
+    key_light<W>(samplers[i].get(index, 1), dir, ng, i, s, shadow);
   }
 }
 

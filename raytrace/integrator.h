@@ -98,6 +98,17 @@ class Integrator {
   template <int W>
   void surface(const IntersectPacket<W>& camera, const PixelSampler* samplers,
                std::uint32_t index, SurfaceLanes<W>& s, OccludedPacket<W>& shadow) const;
+  // Lane i of the camera packet, which hit along `dir`: its albedo, shading normal and lifted
+  // position into s. Returns the normal the light must face as well: the geometric normal
+  // facing the camera, or for a tube its exact normal.
+  template <int W>
+  Vec3f surface_at(const RTCRayHitNt<W>& rh, int i, Vec3f dir, SurfaceLanes<W>& s) const;
+  // Lane i's key light, from the light sample `ls`: a direction in the light's cone, the cosine
+  // (s.key) and specular lobe (s.specular) toward it, zero unless both the shading normal and
+  // `ng` face it, and the lane's ray in `shadow` when it lights the lane and shadows are on.
+  template <int W>
+  void key_light(Sample2 ls, Vec3f dir, Vec3f ng, int i, SurfaceLanes<W>& s,
+                 OccludedPacket<W>& shadow) const;
   // The unoccluded fraction of the sky over each hit lane (1 without occlusion rays).
   template <int W>
   void ambient(Tracer<W>& tracer, const SurfaceLanes<W>& s, const PixelSampler* samplers,

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "report_json.h"
+#include "screwmesh/core/atomic_output.h"
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/pipeline/job.h"
 
@@ -15,13 +16,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Writes text to path; every byte written, flushed and closed before it counts (a full disk or
-// the file size limit is an error naming the file).
-void write_text(const fs::path& path, const std::string& text) {
-  std::unique_ptr<std::FILE, decltype(&std::fclose)> out(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!out || std::fwrite(text.data(), 1, text.size(), out.get()) != text.size() || std::fflush(out.get()) != 0)
-    throw std::runtime_error(path.string() + ": " + std::strerror(errno));
-  if (std::fclose(out.release()) != 0) throw std::runtime_error(path.string() + ": " + std::strerror(errno));
+// Writes text to path through `out`; every byte written, flushed and closed before it counts (a
+// full disk or the file size limit is an error naming the file).
+void write_text(const fs::path& path, const std::string& text, core::AtomicOutput& out) {
+  const fs::path tmp = out.temporary_for(path);
+  std::unique_ptr<std::FILE, decltype(&std::fclose)> f(std::fopen(tmp.c_str(), "wb"), &std::fclose);
+  if (!f || std::fwrite(text.data(), 1, text.size(), f.get()) != text.size() || std::fflush(f.get()) != 0)
+    throw core::OutputError(path.string() + ": " + std::strerror(errno));
+  if (std::fclose(f.release()) != 0) throw core::OutputError(path.string() + ": " + std::strerror(errno));
 }
 
 // spec → pipeline → files, all staged; the manifest lists what was written (CONTRACT.md).
@@ -36,8 +38,10 @@ JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir, con
     throw at_spec_path(e, spec.task_kind);
   }
   const json manifest = manifest_json(files);
-  write_text(out_dir / "report.json", dumped(report_json(files.model.report)) + "\n");
-  write_text(out_dir / "manifest.json", dumped(manifest) + "\n");
+  core::AtomicOutput out;
+  write_text(out_dir / "report.json", dumped(report_json(files.model.report)) + "\n", out);
+  write_text(out_dir / "manifest.json", dumped(manifest) + "\n", out);
+  out.commit();
   o.outputs = files.meshes.size();
   o.figures = files.figures.size();
   return o;

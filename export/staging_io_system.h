@@ -7,7 +7,7 @@
 
 #include <assimp/DefaultIOSystem.h>
 
-#include "screwmesh/export/atomic_output.h"
+#include "screwmesh/core/atomic_output.h"
 
 namespace screwmesh::export_ {
 
@@ -15,12 +15,12 @@ class StagingIOSystem : public Assimp::DefaultIOSystem {
  public:
   // out: where temporaries come from; failure: set to the first failed call's reason (it must
   // outlive the exporter's streams, which close inside Export).
-  StagingIOSystem(AtomicOutput& out, std::string& failure) : out_(out), failure_(failure) {}
+  StagingIOSystem(core::AtomicOutput& out, std::string& failure) : out_(out), failure_(failure) {}
   // Reading goes to assimp's own stream; writing to a checked stream on the temporary.
   Assimp::IOStream* Open(const char* file, const char* mode) override;
 
  private:
-  AtomicOutput& out_;
+  core::AtomicOutput& out_;
   std::string& failure_;
 };
 

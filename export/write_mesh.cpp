@@ -61,7 +61,7 @@ std::string root_name(std::span<const core::Part> parts, const std::filesystem::
 }
 
 // OBJ + MTL through assimp (the only format still written by it).
-void write_obj(std::span<const core::Part> parts, const std::filesystem::path& path, AtomicOutput& out) {
+void write_obj(std::span<const core::Part> parts, const std::filesystem::path& path, core::AtomicOutput& out) {
   const auto scene = make_assimp_scene(parts, root_name(parts, path), file_units_per_millimetre(MeshFormat::obj));
   std::string failure;  // declared before the exporter: its streams report here as they close
   Assimp::Exporter exporter;
@@ -76,7 +76,7 @@ void write_obj(std::span<const core::Part> parts, const std::filesystem::path& p
 }  // namespace
 
 std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f,
-                       AtomicOutput& out) {
+                       core::AtomicOutput& out) {
   check_names(parts, path);
   // Binary STL judges each triangle as it writes it: one pass over the mesh, not two.
   if (f == MeshFormat::stl_binary) return write_stl_binary(parts, out.temporary_for(path), path);
@@ -98,9 +98,13 @@ std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem:
 }
 
 std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f) {
-  AtomicOutput out;
+  core::AtomicOutput out;
   const std::size_t triangles = write_mesh(parts, path, f, out);
-  out.commit();
+  try {
+    out.commit();
+  } catch (const core::OutputError& e) {
+    throw ExportError(e.what());  // the export's error, as for every other failed write
+  }
   return triangles;
 }
 

@@ -22,7 +22,7 @@ std::string file_name(const std::string& stem, MeshFormat f) {
 }
 
 std::vector<WrittenFile> write_part_files(std::span<const core::Part> parts, const std::filesystem::path& dir,
-                                          std::span<const MeshFormat> formats, AtomicOutput& out) {
+                                          std::span<const MeshFormat> formats, core::AtomicOutput& out) {
   struct Job {
     const core::Part* part;
     WrittenFile file;

@@ -47,7 +47,7 @@ void require_valid(const Model& model) {
 // Every solid checked, then written in every format.
 std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const fs::path& root) {
   require_valid(model);
-  export_::AtomicOutput out;
+  core::AtomicOutput out;
   std::vector<MeshOutput> rows;
   for (const auto& w : export_::write_part_files(model.parts, root, job.formats, out))
     rows.push_back({fs::relative(w.path, root), w.part, w.format, w.triangles});

@@ -2,23 +2,19 @@
 #include "screwmesh/raytrace/png.h"
 
 #include <png.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
+#include "screwmesh/core/atomic_output.h"
+
 namespace screwmesh::raytrace {
 
 void write_png(const Image& image, const std::filesystem::path& path) {
-  namespace fs = std::filesystem;
-  static std::atomic<unsigned> counter{0};
-  std::string name = path.filename().string();
-  name.insert(0, 1, '.');
-  name += ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const fs::path tmp = path.parent_path() / name;
+  core::AtomicOutput out;  // a short write (disk full, size limit) leaves no temporary
+  const std::filesystem::path tmp = out.temporary_for(path);
   png_image png;
   std::memset(&png, 0, sizeof png);
   png.version = PNG_IMAGE_VERSION;
@@ -29,29 +25,18 @@ void write_png(const Image& image, const std::filesystem::path& path) {
                   image.rgba.size() == std::size_t(image.width) * std::size_t(image.height) * 4;
   if (!ok) throw std::runtime_error(path.string() + ": image has no pixels");
   if (image.has_alpha) {
-    if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(), 0, nullptr)) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);  // a short write (disk full, size limit) leaves no temporary
-      throw std::runtime_error(path.string() + ": cannot write PNG: " + png.message);
-    }
+    if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(), 0, nullptr))
+      throw core::OutputError(path.string() + ": cannot write PNG: " + png.message);
   } else {
     // Opaque: store RGB, a quarter smaller.
     std::vector<std::uint8_t> rgb(std::size_t(image.width) * std::size_t(image.height) * 3);
     for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i)
       std::memcpy(&rgb[3 * i], &image.rgba[4 * i], 3);
     png.format = PNG_FORMAT_RGB;
-    if (!png_image_write_to_file(&png, tmp.c_str(), 0, rgb.data(), 0, nullptr)) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error(path.string() + ": cannot write PNG: " + png.message);
-    }
+    if (!png_image_write_to_file(&png, tmp.c_str(), 0, rgb.data(), 0, nullptr))
+      throw core::OutputError(path.string() + ": cannot write PNG: " + png.message);
   }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw std::runtime_error(path.string() + ": cannot write PNG: " + ec.message());
-  }
+  out.commit();
 }
 
 Image read_png(const std::filesystem::path& path) {

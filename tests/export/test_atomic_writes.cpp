@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "export_fixture.h"
-#include "screwmesh/export/atomic_output.h"
+#include "screwmesh/core/atomic_output.h"
 #include "screwmesh/export/export_error.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_mesh.h"
@@ -21,7 +21,7 @@ class AtomicWrites : public ScratchDir {};
 TEST_F(AtomicWrites, TemporariesLiveBesideTheTargetUntilCommit) {
   const auto target = dir / "a.txt";
   {
-    export_::AtomicOutput out;
+    core::AtomicOutput out;
     const auto tmp = out.temporary_for(target);
     EXPECT_EQ(tmp.parent_path(), dir);  // same directory: rename is atomic
     EXPECT_EQ(out.temporary_for(target), tmp);
@@ -37,7 +37,7 @@ TEST_F(AtomicWrites, WriterThatThrowsHalfWayLeavesNothingAndKeepsTheOldFile) {
   const auto target = dir / "b.txt";
   std::ofstream(target) << "old";
   try {
-    export_::AtomicOutput out;
+    core::AtomicOutput out;
     std::ofstream(out.temporary_for(target)) << "half of the ne";
     throw std::runtime_error("disk on fire");
   } catch (const std::runtime_error&) {
@@ -49,10 +49,10 @@ TEST_F(AtomicWrites, WriterThatThrowsHalfWayLeavesNothingAndKeepsTheOldFile) {
 TEST_F(AtomicWrites, FailedRenameUndoesTheWholeCommit) {
   // The second target is a non-empty directory: rename onto it fails after the first succeeded.
   fs::create_directories(dir / "second" / "occupied");
-  export_::AtomicOutput out;
+  core::AtomicOutput out;
   std::ofstream(out.temporary_for(dir / "first")) << "1";
   std::ofstream(out.temporary_for(dir / "second")) << "2";
-  EXPECT_THROW(out.commit(), export_::ExportError);
+  EXPECT_THROW(out.commit(), core::OutputError);
   EXPECT_EQ(listing(), std::vector<std::string>{"second"});
   EXPECT_TRUE(fs::is_directory(dir / "second" / "occupied"));
 }

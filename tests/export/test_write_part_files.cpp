@@ -21,7 +21,7 @@ TEST_F(PartFiles, FileNamesAreSafeAndAsciiStlIsSetApart) {
 
 TEST_F(PartFiles, EveryPartInEveryFormatAfterOneCommit) {
   const auto parts = three_parts();
-  export_::AtomicOutput out;
+  core::AtomicOutput out;
   const auto written = export_::write_part_files(parts, dir, export_::all_formats(), out);
   EXPECT_TRUE(listing().empty() || listing().front().starts_with("."));  // only temporaries so far
   out.commit();
@@ -43,7 +43,7 @@ TEST_F(PartFiles, ClashingFileNamesAreRefusedAndNothingIsWritten) {
   parts[1].name = "cube 1";  // file name cube_1.stl …
   parts[0].name = "cube_1";  // … clashes with this one
   {
-    export_::AtomicOutput out;
+    core::AtomicOutput out;
     EXPECT_THROW(export_::write_part_files(parts, dir, export_::all_formats(), out), export_::ExportError);
   }
   EXPECT_TRUE(listing().empty());

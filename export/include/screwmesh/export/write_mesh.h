@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <span>
 
-#include "screwmesh/export/atomic_output.h"
+#include "screwmesh/core/atomic_output.h"
 #include "screwmesh/export/mesh_format.h"
 #include "screwmesh/core/part.h"
 
@@ -22,7 +22,7 @@ namespace screwmesh::export_ {
 // out.commit(). Returns the number of triangles written. Throws ExportError: empty or duplicate
 // part names, no parts, degenerate geometry, write failure.
 std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f,
-                       AtomicOutput& out);
+                       core::AtomicOutput& out);
 
 // The same, committed at once: on failure neither a partial file nor a temporary is left.
 std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f);

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "screwmesh/export/atomic_output.h"
+#include "screwmesh/core/atomic_output.h"
 #include "screwmesh/export/mesh_format.h"
 #include "screwmesh/core/part.h"
 
@@ -29,6 +29,6 @@ std::string file_name(const std::string& stem, MeshFormat f);
 // Staged in `out`: nothing appears until out.commit(). Throws ExportError (also when two files
 // would get the same name).
 std::vector<WrittenFile> write_part_files(std::span<const core::Part> parts, const std::filesystem::path& dir,
-                                          std::span<const MeshFormat> formats, AtomicOutput& out);
+                                          std::span<const MeshFormat> formats, core::AtomicOutput& out);
 
 }  // namespace screwmesh::export_

@@ -1,13 +1,23 @@
 #pragma once
 // AtomicOutput: files written under temporary names beside their final paths and renamed into
 // place together by commit(), so that a failed write leaves neither a partial file nor a stray
-// temporary (rename within one directory is atomic on POSIX file systems).
+// temporary (rename within one directory is atomic on POSIX file systems). The one way every
+// module writes a file: meshes (export), PNGs (raytrace), report.json and manifest.json (cli).
+// The run's output folder (cli/output_folder.h) then moves the staged files into place as a whole.
 #include <filesystem>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
-namespace screwmesh::export_ {
+namespace screwmesh::core {
+
+// A file could not be written (I/O failure, a full disk, a missing directory). Exit code 1.
+struct OutputError : std::runtime_error {
+  explicit OutputError(const std::string& what) : std::runtime_error(what) {}
+};
+
 
 class AtomicOutput {
  public:
@@ -23,7 +33,7 @@ class AtomicOutput {
 
   // Renames every temporary onto its final path, in the order they were asked for. When one
   // rename fails it removes the temporaries and the files this commit already put in place,
-  // then throws ExportError naming the path.
+  // then throws OutputError naming the path.
   void commit();
 
  private:
@@ -33,4 +43,4 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
-}  // namespace screwmesh::export_
+}  // namespace screwmesh::core

@@ -1,13 +1,11 @@
-#include "screwmesh/export/atomic_output.h"
+#include "screwmesh/core/atomic_output.h"
 
 #include <atomic>
 #include <string>
 #include <system_error>
 #include <unistd.h>
 
-#include "screwmesh/export/export_error.h"
-
-namespace screwmesh::export_ {
+namespace screwmesh::core {
 namespace fs = std::filesystem;
 
 AtomicOutput::~AtomicOutput() {
@@ -32,7 +30,7 @@ void AtomicOutput::commit() {
     std::error_code ec;
     if (!fs::is_regular_file(files_[i].first, ec)) {
       discard();
-      throw ExportError(files_[i].second.string() + ": nothing was written");
+      throw OutputError(files_[i].second.string() + ": nothing was written");
     }
     fs::rename(files_[i].first, files_[i].second, ec);
     if (ec) {
@@ -41,7 +39,7 @@ void AtomicOutput::commit() {
       for (std::size_t j = 0; j < i; ++j) fs::remove(files_[j].second, ec);
       files_.erase(files_.begin(), files_.begin() + std::ptrdiff_t(i));
       discard();
-      throw ExportError(why);
+      throw OutputError(why);
     }
   }
   committed_ = true;
@@ -56,4 +54,4 @@ void AtomicOutput::discard() noexcept {
   committed_ = true;
 }
 
-}  // namespace screwmesh::export_
+}  // namespace screwmesh::core

@@ -17,7 +17,7 @@ endfunction()
 screwmesh_test_suite(geom_tests geom screwmesh_geom)
 screwmesh_test_suite(cli_tests cli screwmesh_cli)
 # Suites of the optional modules, once their library exists.
-foreach(suite mesh export raytrace figures)
+foreach(suite mesh export raytrace figures pipeline)
   if(TARGET screwmesh_${suite})
     screwmesh_test_suite(${suite}_tests ${suite} screwmesh_${suite})
   endif()

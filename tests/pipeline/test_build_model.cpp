@@ -1,0 +1,106 @@
+// The pipeline on typed tasks, without JSON: the numbers it reports, the solids it makes, and
+// the arguments its refusals name.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/line.h"
+#include "screwmesh/pipeline/build_model.h"
+
+namespace screwmesh::pipeline {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A row of Perez Gracia's ch. 5 tables: direction, location, rotation (degrees), translation.
+geom::FiniteScrew table_row(const geom::Vec3& direction, const geom::Vec3& location, double angle_deg, double t) {
+  return geom::FiniteScrew::from_axis(geom::Line::from_point_direction(location, direction), angle_deg * kDeg, t);
+}
+
+// Tsai and Roth's task (Perez Gracia §5.3.1), the default sample's.
+RelativeScrewsTask tsai_roth() {
+  return {table_row({0, 0, 1}, {0, 0, 0}, 40, 0.8),
+          table_row({std::sin(30 * kDeg), 0, std::cos(30 * kDeg)}, {0, 1, 0}, 70, 0.6)};
+}
+
+// Quick options: few solids, coarse tessellation.
+ModelOptions coarse(std::vector<std::string> solids) {
+  ModelOptions o;
+  o.solids = std::move(solids);
+  o.chordal_error_mm = 0.5;
+  return o;
+}
+
+std::string refused_argument(const Task& task, const ModelOptions& options) {
+  try {
+    build_model(task, options);
+  } catch (const core::InputError& e) {
+    return e.field_path;
+  }
+  return "";
+}
+
+TEST(BuildModel, TsaiRothGivesPerezGraciasBennettLinkage) {
+  const Model m = build_model(tsai_roth(), coarse({"tetrahedron"}));
+  ASSERT_TRUE(m.report.synthesis.has_value());
+  // Perez Gracia §5.3.1: r = 0.7649541536, p = 2.2236487496 (ERRATA's verified digits)
+  EXPECT_NEAR(m.report.synthesis->bennett.r, 0.7649541536, 5e-11);
+  EXPECT_NEAR(m.report.synthesis->bennett.p, 2.2236487496, 5e-11);
+  EXPECT_EQ(m.report.task_kind, "relative_screws");
+  EXPECT_FALSE(m.report.line_displacement || m.report.screws || m.report.assembly);
+  ASSERT_EQ(m.parts.size(), 1u);
+  EXPECT_EQ(m.parts[0].name, "tetrahedron");
+  EXPECT_GT(m.parts[0].mesh.triangle_count(), 0u);
+}
+
+TEST(BuildModel, ScaleMakesTheModelAbout120MillimetresUnlessGiven) {
+  const double longest = 2.0 * 2.2236487496;  // the extent sized: twice the longest link
+  const Model sized = build_model(tsai_roth(), coarse({"tetrahedron"}));
+  // a round 1, 2 or 5 × 10^k at most 120 mm / extent
+  EXPECT_LE(sized.report.scale_mm * longest, 120.0);
+  EXPECT_GT(sized.report.scale_mm * longest, 120.0 / 2.5);
+  ModelOptions o = coarse({"tetrahedron"});
+  o.scale_mm = 7.0;
+  EXPECT_EQ(build_model(tsai_roth(), o).report.scale_mm, 7.0);
+}
+
+TEST(BuildModel, TheSameTaskAsPositionsGivesTheSameLinkage) {
+  const RelativeScrewsTask r = tsai_roth();
+  const geom::RigidTransform p1 = geom::RigidTransform::identity();
+  const PositionsTask p{{p1, r.s12.to_transform() * p1, r.s13.to_transform() * p1}};
+  const Model a = build_model(r, coarse({"tetrahedron"})), b = build_model(p, coarse({"tetrahedron"}));
+  EXPECT_EQ(b.report.task_kind, "positions");
+  EXPECT_NEAR(a.report.synthesis->bennett.r, b.report.synthesis->bennett.r, 1e-9);
+  EXPECT_NEAR(a.report.synthesis->bennett.xi, b.report.synthesis->bennett.xi, 1e-9);
+}
+
+TEST(BuildModel, RefusalsNameTheArgument) {
+  RelativeScrewsTask parallel = tsai_roth();
+  parallel.s13 = table_row({0, 0, 1}, {0, 1, 0}, 70, 0.6);  // axis parallel to S12
+  EXPECT_EQ(refused_argument(parallel, coarse({"tetrahedron"})), "task.s13");
+  const geom::Vec3 g(0, 0, 1);
+  EXPECT_EQ(refused_argument(LineDisplacementTask{g, {1, 0, 0}, g, {0, 5, -1}}, coarse({"cylindroid"})), "task.g2");
+  const geom::Screw z{geom::Line::from_point_direction({0, 0, 0}, g), 0.5};
+  EXPECT_EQ(refused_argument(ScrewsTask{{z, z}}, coarse({"cylindroid"})), "task.screws[1]");
+  EXPECT_EQ(refused_argument(tsai_roth(), coarse({"cylindroid-strings"})), "solids");
+  ModelOptions fine = coarse({"tetrahedron"});
+  fine.chordal_error_mm = 1e-6;  // millions of triangles: beyond the limits of docs/spec.md
+  EXPECT_EQ(refused_argument(tsai_roth(), fine), "chordal_error_mm");
+}
+
+TEST(BuildModel, AssemblyReportsItsSweepAndPose) {
+  ModelOptions o = coarse({"assembly"});
+  o.assembly_angle_deg = 200.0;
+  const Model m = build_model(tsai_roth(), o);
+  ASSERT_TRUE(m.report.assembly.has_value());
+  EXPECT_EQ(m.report.assembly->input_angle_deg, 200.0);
+  EXPECT_EQ(m.report.assembly->samples, 36u);
+  EXPECT_EQ(m.assembly.size(), 4u);
+  EXPECT_TRUE(m.parts.empty());
+  for (const auto& r : m.report.assembly->collision_free_ranges_deg) EXPECT_LT(r[0], r[1]);
+}
+
+}  // namespace
+}  // namespace screwmesh::pipeline

@@ -16,6 +16,8 @@ endfunction()
 
 screwmesh_test_suite(geom_tests geom screwmesh_geom)
 screwmesh_test_suite(cli_tests cli screwmesh_cli)
+# Data flows one way: no module includes one above it (docs/architecture.md).
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
 # Suites of the optional modules, once their library exists.
 foreach(suite mesh export raytrace figures pipeline)
   if(TARGET screwmesh_${suite})

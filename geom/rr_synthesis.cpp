@@ -240,7 +240,7 @@ RRSynthesis solve(const Task& task) {
 }  // namespace
 
 RRSynthesis synthesize_rr(const std::array<RigidTransform, 3>& p) {
-  auto f = [](int i) { return "positions[" + std::to_string(i) + "]"; };
+  auto f = [](int i) { return core::element("positions", std::size_t(i)); };
   const RigidTransform p1inv = p[0].inverse();
   Task task{{p[1] * p1inv, p[2] * p1inv, p[2] * p[1].inverse()},
             {f(1), f(2), f(2)},

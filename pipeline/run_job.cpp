@@ -61,8 +61,6 @@ std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const f
   return rows;
 }
 
-std::string figure_field(std::size_t i) { return "figures[" + std::to_string(i) + "]"; }
-
 // Refuses a preset the model has neither as a scene nor as a motion, listing those it has.
 [[noreturn]] void refuse_preset(const FigureRequest& f, const Model& model, const std::string& field) {
   std::string known = "parts";
@@ -114,7 +112,7 @@ std::vector<FigureOutput> figure_stage(const Job& job, const Model& model, const
   if (!job.figures.empty()) fs::create_directories(dir);
   for (std::size_t i = 0; i < job.figures.size(); ++i) {
     const FigureRequest& f = job.figures[i];
-    const std::string field = figure_field(i);
+    const std::string field = core::element("figures", i);
     const bool still = model.scenes.count(f.preset) || f.preset == "parts";
     const auto motion = model.motions.find(f.preset);
     if (still && f.frames == 0) {  // a still unless frames are asked for

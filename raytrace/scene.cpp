@@ -72,25 +72,25 @@ std::vector<float> corner_normals(const core::TriangleMesh& m, double smooth_ang
 }
 
 void validate_part(const core::Part& part, std::size_t i) {
-  const std::string field = "parts[" + std::to_string(i) + "]";
+  const std::string field = core::element("parts", i);
   check_color(part.color, field + ".color");
   for (std::size_t v = 0; v < part.mesh.vertices.size(); ++v)
     if (!finite(part.mesh.vertices[v]))
-      throw core::InputError(field + ".mesh.vertices[" + std::to_string(v) + "]",
+      throw core::InputError(core::element(field + ".mesh.vertices", v),
                              "coordinates must be finite");
   for (std::size_t t = 0; t < part.mesh.triangles.size(); ++t)
     for (std::uint32_t idx : part.mesh.triangles[t])
       if (idx >= part.mesh.vertices.size())
-        throw core::InputError(field + ".mesh.triangles[" + std::to_string(t) + "]",
+        throw core::InputError(core::element(field + ".mesh.triangles", t),
                                "vertex index " + std::to_string(idx) + " out of range");
 }
 
 void validate_line(const Polyline& line, std::size_t i) {
-  const std::string field = "lines[" + std::to_string(i) + "]";
+  const std::string field = core::element("lines", i);
   if (line.points.size() < 2) throw core::InputError(field + ".points", "needs at least 2 points");
   for (std::size_t p = 0; p < line.points.size(); ++p)
     if (!finite(line.points[p]))
-      throw core::InputError(field + ".points[" + std::to_string(p) + "]",
+      throw core::InputError(core::element(field + ".points", p),
                              "coordinates must be finite");
   if (!std::isfinite(line.radius) || line.radius < 0)
     throw core::InputError(field + ".radius", "must be finite and >= 0");

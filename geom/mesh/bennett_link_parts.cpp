@@ -22,7 +22,7 @@ using geom::Vec3;
 // Bar rings start off the bosses' reference direction (no coincident vertex rays).
 constexpr double kBarPhase = 0.3137;
 
-std::string axis_field(int i) { return "joint_axes[" + std::to_string(i) + "]"; }
+std::string axis_field(int i) { return core::element("joint_axes", std::size_t(i)); }
 
 geom::Line scaled(const geom::Line& l, double s) { return {l.direction, s * l.moment}; }
 

@@ -20,7 +20,7 @@ core::TriangleMesh lathe_mesh(const geom::Vec3& origin, const geom::Vec3& axis,
   for (std::size_t k = 0; k < np; ++k) {
     const bool end = k == 0 || k + 1 == np;
     if (!(profile[k][0] > 0.0) && !(capped && end))
-      throw core::InputError("profile[" + std::to_string(k) + "]", "radius must be > 0 away from the poles");
+      throw core::InputError(core::element("profile", k), "radius must be > 0 away from the poles");
   }
   const geom::Vec3 u = geom::any_perpendicular(axis), v = axis.cross(u);
   const auto n = static_cast<std::uint32_t>(segments);

@@ -25,7 +25,7 @@ double longest_edge(const std::array<geom::Vec3, 4>& p) {
 void require_finite(const std::array<geom::Vec3, 4>& p) {
   for (int i = 0; i < 4; ++i)
     if (!p[i].allFinite())
-      throw core::InputError("vertices[" + std::to_string(i) + "]", "not a finite point");
+      throw core::InputError(core::element("vertices", std::size_t(i)), "not a finite point");
 }
 
 // The Bennett tetrahedron is symmetric under a half turn, so its rods and nodes would line up

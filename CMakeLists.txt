@@ -16,6 +16,7 @@ option(SCREWMESH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SCREWMESH_BUILD_FUZZ "Build the libFuzzer target (needs clang++) and its bounded test" ON)
 
 include(cmake/Warnings.cmake)
+include(cmake/ScrewmeshModule.cmake)
 include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

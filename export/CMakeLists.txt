@@ -17,14 +17,9 @@ add_library(screwmesh_lib3mf INTERFACE)
 target_include_directories(screwmesh_lib3mf SYSTEM INTERFACE ${LIB3MF_INCLUDE_DIR})
 target_link_libraries(screwmesh_lib3mf INTERFACE ${LIB3MF_LIBRARY})
 
-file(GLOB SCREWMESH_EXPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(screwmesh_export ${SCREWMESH_EXPORT_SOURCES})
-add_library(screwmesh::export ALIAS screwmesh_export)
-target_include_directories(screwmesh_export PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+screwmesh_module(export)
 target_link_libraries(screwmesh_export PUBLIC screwmesh_geom
-  PRIVATE assimp::assimp screwmesh_lib3mf PkgConfig::LIBZIP TBB::tbb nlohmann_json::nlohmann_json screwmesh_warnings)
+  PRIVATE assimp::assimp screwmesh_lib3mf PkgConfig::LIBZIP TBB::tbb nlohmann_json::nlohmann_json)
 # sqrt never sets errno on a sum of squares; without this flag GCC keeps a scalar errno check in
 # the facet-normal loop and cannot vectorise it (bench_export: the writer's CPU time).
 set_source_files_properties(write_stl_binary.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -3,10 +3,5 @@
 find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)  # the collision sweep's samples run in parallel
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-file(GLOB SCREWMESH_MESH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(screwmesh_mesh ${SCREWMESH_MESH_SOURCES})
-add_library(screwmesh::mesh ALIAS screwmesh_mesh)
-target_include_directories(screwmesh_mesh PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(screwmesh_mesh PUBLIC screwmesh_geom PRIVATE CGAL::CGAL TBB::tbb screwmesh_warnings)
+screwmesh_module(mesh)
+target_link_libraries(screwmesh_mesh PUBLIC screwmesh_geom PRIVATE CGAL::CGAL TBB::tbb)

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "command.h"
 #include "json_io.h"
@@ -19,15 +21,16 @@ int fail(int code, const std::string& what) {
   return code;
 }
 
-}  // namespace
+// A subcommand bound to its CLI11 options.
+struct Bound {
+  const screwmesh::cli::Command* cmd;
+  CLI::App* sub;
+  screwmesh::cli::Invocation inv;
+};
 
-int main(int argc, char** argv) {
+// One CLI11 subcommand a command of the table, with the options its arity and outputs need.
+std::vector<std::unique_ptr<Bound>> bind_subcommands(CLI::App& app) {
   using namespace screwmesh::cli;
-  CLI::App app{"screwmesh: kinematic geometry of spatial mechanisms as valid meshes and figures"};
-  app.set_version_flag("--version", std::string("screwmesh ") + SCREWMESH_VERSION);
-  app.require_subcommand(1);
-
-  struct Bound { const Command* cmd; CLI::App* sub; Invocation inv; };
   std::vector<std::unique_ptr<Bound>> bound;
   for (const Command& c : commands()) {
     auto b = std::make_unique<Bound>();
@@ -46,35 +49,28 @@ int main(int argc, char** argv) {
     }
     bound.push_back(std::move(b));
   }
+  return bound;
+}
 
-  // CLI11 answers an unknown subcommand with "A subcommand is required": name it, and the nearest.
-  if (argc > 1 && argv[1][0] != '-') {
-    const std::string given = argv[1];
-    std::string names, nearest;
-    std::size_t best = 3;  // suggest only within two edits
-    bool known = false;
-    for (const Command& c : commands()) {
-      const std::string name(c.name);
-      known = known || name == given;
-      names += (names.empty() ? "" : ", ") + name;
-      if (const std::size_t d = edit_distance(given, name); d < best) best = d, nearest = name;
-    }
-    if (!known)
-      return fail(2, "unknown subcommand \"" + given + "\"" +
-                         (nearest.empty() ? "" : " (did you mean \"" + nearest + "\"?)") + "; the subcommands are " + names);
+// CLI11 answers an unknown subcommand with "A subcommand is required": the message that names
+// it, and the nearest, or "" when `given` is a subcommand.
+std::string unknown_subcommand(const std::string& given) {
+  using namespace screwmesh::cli;
+  std::string names, nearest;
+  std::size_t best = 3;  // suggest only within two edits
+  for (const Command& c : commands()) {
+    const std::string name(c.name);
+    if (name == given) return "";
+    names += (names.empty() ? "" : ", ") + name;
+    if (const std::size_t d = edit_distance(given, name); d < best) best = d, nearest = name;
   }
+  return "unknown subcommand \"" + given + "\"" + (nearest.empty() ? "" : " (did you mean \"" + nearest + "\"?)") +
+         "; the subcommands are " + names;
+}
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    return fail(2, e.what());
-  }
-
-  for (auto& b : bound) {
+// Runs the parsed subcommand, its failures mapped to the contract's exit codes.
+int dispatch(const std::vector<std::unique_ptr<Bound>>& bound) {
+  for (const auto& b : bound) {
     if (!b->sub->parsed()) continue;
     try {
       return b->cmd->run(b->inv);
@@ -87,4 +83,25 @@ int main(int argc, char** argv) {
     }
   }
   return fail(1, "no subcommand");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"screwmesh: kinematic geometry of spatial mechanisms as valid meshes and figures"};
+  app.set_version_flag("--version", std::string("screwmesh ") + SCREWMESH_VERSION);
+  app.require_subcommand(1);
+  const auto bound = bind_subcommands(app);
+  if (argc > 1 && argv[1][0] != '-')
+    if (const std::string why = unknown_subcommand(argv[1]); !why.empty()) return fail(2, why);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(2, e.what());
+  }
+  return dispatch(bound);
 }

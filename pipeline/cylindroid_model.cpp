@@ -11,6 +11,7 @@
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 #include "screwmesh/figures/figure_palette.h"
+#include "screwmesh/figures/figure_presets.h"
 #include "screwmesh/figures/perez_gracia_figures.h"
 #include "screwmesh/figures/ramahi_tokad_figures.h"
 #include "task_errors.h"
@@ -23,6 +24,7 @@ namespace {
 // Fig. 2: t ∈ [−6, 6] for a half length of 2.31).
 constexpr double kReach = 2.6;
 const figures::FigurePalette kPalette;  // the parts' colours, as the figures show them
+namespace presets = figures::presets;
 
 // The solids of a ruled surface about its nodal line, as the options ask for them.
 void add_surface_solids(const ModelOptions& options, const mesh::RuledSurface& s, const geom::Line& nodal, Model& m) {
@@ -60,7 +62,7 @@ Model line_displacement_model(const LineDisplacementTask& t, const ModelOptions&
   const figures::FscRanges ranges{-M_PI + 0.001, M_PI - 0.001, -tr, tr};
   const mesh::RuledSurface shown =
       mesh::finite_screw_cylindroid_surface(c, ranges.alpha0, ranges.alpha1, ranges.t0, ranges.t1);
-  m.scenes["ramahi-tokad-fig2"] = m.scenes["cylindroid"] =
+  m.scenes[presets::ramahi_tokad_fig2] = m.scenes[presets::cylindroid] =
       figures::ramahi_tokad_figure2(c, mesh::ruled_surface_mesh(shown, options.chordal_error_mm), ranges);
   return m;
 }
@@ -77,8 +79,8 @@ Model screws_model(const ScrewsTask& t, const ModelOptions& options) {
   const mesh::RuledSurface s = mesh::cylindroid_surface(mm.principal_frame, mm.amplitude, -0.5 * M_PI, 0.5 * M_PI, -tr, tr);
   add_surface_solids(options, s, mesh::cylindroid_nodal_line(mm.principal_frame), m);
   const core::TriangleMesh shown = mesh::ruled_surface_mesh(s, options.chordal_error_mm);
-  m.scenes["perez-gracia-fig3.1"] = figures::two_screw_cylindroid_figure(mm, shown, tr);
-  m.scenes["perez-gracia-fig3.2"] = m.scenes["cylindroid"] = figures::principal_axes_figure(mm, shown, tr);
+  m.scenes[presets::perez_gracia_fig3_1] = figures::two_screw_cylindroid_figure(mm, shown, tr);
+  m.scenes[presets::perez_gracia_fig3_2] = m.scenes[presets::cylindroid] = figures::principal_axes_figure(mm, shown, tr);
   return m;
 }
 

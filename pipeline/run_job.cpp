@@ -1,5 +1,4 @@
 // run_job: model → mesh files and figures, side by side.
-#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -9,6 +8,7 @@
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/export/write_mesh.h"
 #include "screwmesh/export/write_part_files.h"
+#include "screwmesh/figures/figure_presets.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/pipeline/job.h"
 #include "screwmesh/raytrace/figure.h"
@@ -63,7 +63,7 @@ std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const f
 
 // Refuses a preset the model has neither as a scene nor as a motion, listing those it has.
 [[noreturn]] void refuse_preset(const FigureRequest& f, const Model& model, const std::string& field) {
-  std::string known = "parts";
+  std::string known = figures::presets::parts;
   for (const auto& [name, scene] : model.scenes) known += ", " + name;
   for (const auto& [name, motion] : model.motions)
     if (!model.scenes.count(name)) known += ", " + name;
@@ -73,7 +73,7 @@ std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const f
 // The scene a preset shows: one the geometry stage made, or "parts" (every solid).
 raytrace::Figure scene_for(const FigureRequest& f, const Model& model, const std::string& field) {
   if (const auto it = model.scenes.find(f.preset); it != model.scenes.end()) return it->second;
-  if (f.preset != "parts") refuse_preset(f, model, field);
+  if (f.preset != figures::presets::parts) refuse_preset(f, model, field);
   raytrace::Figure fig;
   fig.parts = model.parts;
   fig.parts.insert(fig.parts.end(), model.assembly.begin(), model.assembly.end());
@@ -113,7 +113,7 @@ std::vector<FigureOutput> figure_stage(const Job& job, const Model& model, const
   for (std::size_t i = 0; i < job.figures.size(); ++i) {
     const FigureRequest& f = job.figures[i];
     const std::string field = core::element("figures", i);
-    const bool still = model.scenes.count(f.preset) || f.preset == "parts";
+    const bool still = model.scenes.count(f.preset) || f.preset == figures::presets::parts;
     const auto motion = model.motions.find(f.preset);
     if (still && f.frames == 0) {  // a still unless frames are asked for
       const fs::path path = dir / (f.name + ".png");
@@ -136,9 +136,8 @@ std::vector<FigureOutput> figure_stage(const Job& job, const Model& model, const
 }  // namespace
 
 bool preset_shows_links(const std::string& preset) {
-  static const std::vector<std::string> kLinkFigures = {"bennett-linkage", "bennett-motion", "perez-gracia-fig6.2",
-                                                        "perez-gracia-fig6.4", "perez-gracia-fig6.5"};
-  return std::count(kLinkFigures.begin(), kLinkFigures.end(), preset) > 0;
+  const figures::FigurePreset* p = figures::find_figure_preset(preset);
+  return p && p->shows_links;
 }
 
 JobFiles run_job(const Job& job, const fs::path& dir, const JobProgress& progress) {

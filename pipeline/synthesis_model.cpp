@@ -14,6 +14,7 @@
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 #include "screwmesh/mesh/tetrahedron_solid.h"
 #include "screwmesh/figures/figure_palette.h"
+#include "screwmesh/figures/figure_presets.h"
 #include "screwmesh/figures/perez_gracia_figures.h"
 #include "side_by_side.h"
 #include "task_errors.h"
@@ -101,15 +102,16 @@ void add_figures(Model& m, const geom::RRSynthesis& syn, const Linkage& l, const
   const std::vector<core::Part> posed = links.links[0].empty() ? std::vector<core::Part>{} : link_parts(posed_links);
   using namespace figures;
   auto& s = m.scenes;
-  s["perez-gracia-fig2.6"] = constraint_manifold_figure(linkage, c, shown, reach);
-  s["perez-gracia-fig3.1"] = two_screw_cylindroid_figure(c, shown, reach);
-  s["perez-gracia-fig3.2"] = principal_axes_figure(c, shown, reach);
-  s["perez-gracia-fig4.5"] = s["tetrahedron"] = tetrahedron_figure(pose, c, mesh::tetrahedron_solid(pose.feet), reach);
-  s["perez-gracia-fig6.1"] = joint_axes_and_screws_figure(pose, c, reach);
-  s["perez-gracia-fig6.2"] = s["perez-gracia-fig6.4"] = s["bennett-linkage"] =
+  s[presets::perez_gracia_fig2_6] = constraint_manifold_figure(linkage, c, shown, reach);
+  s[presets::perez_gracia_fig3_1] = two_screw_cylindroid_figure(c, shown, reach);
+  s[presets::perez_gracia_fig3_2] = principal_axes_figure(c, shown, reach);
+  s[presets::perez_gracia_fig4_5] = s[presets::tetrahedron] =
+      tetrahedron_figure(pose, c, mesh::tetrahedron_solid(pose.feet), reach);
+  s[presets::perez_gracia_fig6_1] = joint_axes_and_screws_figure(pose, c, reach);
+  s[presets::perez_gracia_fig6_2] = s[presets::perez_gracia_fig6_4] = s[presets::bennett_linkage] =
       bennett_linkage_figure(assembled, posed, c, reach);
-  s["perez-gracia-fig6.3"] = s["cylindroid"] = linkage_cylindroid_figure(pose, c, shown, {}, reach);
-  s["perez-gracia-fig6.5"] = linkage_cylindroid_figure(assembled, c, shown, posed, reach);
+  s[presets::perez_gracia_fig6_3] = s[presets::cylindroid] = linkage_cylindroid_figure(pose, c, shown, {}, reach);
+  s[presets::perez_gracia_fig6_5] = linkage_cylindroid_figure(assembled, c, shown, posed, reach);
   // The motion through the whole cycle, from the build pose; links that collide are drawn as
   // they are (docs/spec.md).
   const auto parts = std::make_shared<const mesh::BennettLinkParts>(links);
@@ -118,11 +120,12 @@ void add_figures(Model& m, const geom::RRSynthesis& syn, const Linkage& l, const
     const bool solid = !parts->links[0].empty();
     raytrace::Figure f = bennett_linkage_figure(
         p, solid ? link_parts(mesh::posed_links(*parts, p.axes)) : std::vector<core::Part>{}, c, reach);
-    f.name = "bennett-motion";
+    f.name = presets::bennett_motion;
     return f;
   };
-  for (const char* name : {"bennett-motion", "bennett-linkage", "perez-gracia-fig6.2", "perez-gracia-fig6.4"})
-    m.motions[name] = linkage_at;
+  // Every preset of a linkage that moves moves through this one cycle.
+  for (const FigurePreset& preset : figure_presets())
+    if (preset.moves && preset.of(PresetSource::bennett_linkage)) m.motions[preset.name] = linkage_at;
 }
 
 // The solids the options name, in their order.

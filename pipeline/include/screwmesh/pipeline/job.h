@@ -65,7 +65,8 @@ using JobProgress = std::function<void(double)>;
 // that fails the check, std::runtime_error for a file that cannot be written.
 JobFiles run_job(const Job& job, const std::filesystem::path& dir, const JobProgress& progress = {});
 
-// The presets that draw the links, which are then made even when no link solid is asked for.
+// Whether the preset draws the links (its shows_links in figures' registry, figure_presets.h):
+// then the links are made even when no link solid is asked for.
 bool preset_shows_links(const std::string& preset);
 
 }  // namespace screwmesh::pipeline

@@ -32,10 +32,11 @@ json compute_cylindroid(const json& in) {
     found = &kSources[i];
   }
   if (found) return found->compute(in);
-  try {  // a misspelt source key gets its did-you-mean; any other key is the form's business
-    check_keys(in, "", keys);
-  } catch (const core::InputError& e) {
-    if (std::string(e.what()).find("did you mean") != std::string::npos) throw;
+  // No key names a source. A misspelt one gets its did-you-mean, as check_keys gives it to the
+  // first unknown key (here the first key); any other key is the form's business.
+  if (!in.empty()) {
+    const std::string& first = in.begin().key();
+    if (!nearest_name(first, keys).empty()) throw unknown_key("", first, keys);
   }
   throw core::InputError("input", "missing: give " + names);
 }

@@ -91,6 +91,22 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+std::string nearest_name(const std::string& word, std::span<const char* const> names) {
+  std::string best;
+  std::size_t best_d = 3;  // suggest only within two edits
+  for (const char* n : names) {
+    const std::size_t d = edit_distance(word, n);
+    if (d < best_d) { best_d = d; best = n; }
+  }
+  return best;
+}
+
+InputError unknown_key(const std::string& path, const std::string& key, std::span<const char* const> allowed) {
+  const std::string best = nearest_name(key, allowed);
+  return InputError(child_path(path, key),
+                    best.empty() ? "unknown key" : "unknown key (did you mean \"" + best + "\"?)");
+}
+
 void check_keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed) {
   check_keys(obj, path, std::span<const char* const>(allowed.begin(), allowed.size()));
 }
@@ -99,15 +115,8 @@ void check_keys(const json& obj, const std::string& path, std::span<const char* 
   if (!obj.is_object()) throw InputError(path.empty() ? "input" : path, "expected a JSON object");
   for (const auto& item : obj.items()) {
     const std::string& key = item.key();
-    if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;
-    std::string best;
-    std::size_t best_d = 3;
-    for (const char* a : allowed) {
-      const std::size_t d = edit_distance(key, a);
-      if (d < best_d) { best_d = d; best = a; }
-    }
-    throw InputError(child_path(path, key),
-                     best.empty() ? "unknown key" : "unknown key (did you mean \"" + best + "\"?)");
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+      throw unknown_key(path, key, allowed);
   }
 }
 

@@ -37,6 +37,9 @@ json read_json_input(const std::string& file);
 // Refuses any key of obj not in allowed, with a did-you-mean when one is close.
 void check_keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed);
 void check_keys(const json& obj, const std::string& path, std::span<const char* const> allowed);
+// The refusal of `key` of the object at path, not one of `allowed`: "unknown key", with the
+// did-you-mean of nearest_name when there is one. check_keys throws it.
+core::InputError unknown_key(const std::string& path, const std::string& key, std::span<const char* const> allowed);
 // obj[key], refusing a missing key.
 const json& require(const json& obj, const std::string& path, const char* key);
 
@@ -45,6 +48,9 @@ const json& require(const json& obj, const std::string& path, const char* key);
 std::string dumped(const json& j, int indent = 2);
 // How far apart two words are (Levenshtein), for the did-you-means.
 std::size_t edit_distance(const std::string& a, const std::string& b);
+// The name of `names` nearest to `word` within two edits (the first of the nearest), or "" when
+// none is that near: what a did-you-mean suggests.
+std::string nearest_name(const std::string& word, std::span<const char* const> names);
 
 // The largest magnitude a spec's number may have.
 constexpr double kMaxMagnitude = 1e15;

@@ -56,16 +56,16 @@ std::vector<std::unique_ptr<Bound>> bind_subcommands(CLI::App& app) {
 // it, and the nearest, or "" when `given` is a subcommand.
 std::string unknown_subcommand(const std::string& given) {
   using namespace screwmesh::cli;
-  std::string names, nearest;
-  std::size_t best = 3;  // suggest only within two edits
+  std::vector<const char*> names;
+  std::string list;
   for (const Command& c : commands()) {
-    const std::string name(c.name);
-    if (name == given) return "";
-    names += (names.empty() ? "" : ", ") + name;
-    if (const std::size_t d = edit_distance(given, name); d < best) best = d, nearest = name;
+    if (c.name == given) return "";
+    names.push_back(c.name.data());
+    list += (list.empty() ? "" : ", ") + std::string(c.name);
   }
+  const std::string nearest = nearest_name(given, names);
   return "unknown subcommand \"" + given + "\"" + (nearest.empty() ? "" : " (did you mean \"" + nearest + "\"?)") +
-         "; the subcommands are " + names;
+         "; the subcommands are " + list;
 }
 
 // Runs the parsed subcommand, its failures mapped to the contract's exit codes.

@@ -14,6 +14,7 @@ function(screwmesh_test_suite name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+screwmesh_test_suite(core_tests core screwmesh_core)
 screwmesh_test_suite(geom_tests geom screwmesh_geom)
 screwmesh_test_suite(cli_tests cli screwmesh_cli)
 # Data flows one way: no module includes one above it (docs/architecture.md).

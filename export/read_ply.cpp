@@ -23,7 +23,7 @@ class PlyValues {
     if (format_ == PlyFormat::ascii) {
       const std::string_view word = next_word(body_, at_);
       const auto v = t == PlyType::f32 || t == PlyType::f64 ? parse_float_number(word) : as_double(parse_integer(word));
-      if (!v) fail(element, record, word.empty() ? "the data ends early" : "'" + std::string(word.substr(0, 40)) + "' is not a number");
+      if (!v) fail(element, record, word.empty() ? "the data ends early" : std::string("'").append(word.substr(0, 40)).append("' is not a number"));
       return *v;
     }
     const std::size_t n = ply_type_size(t);
@@ -56,7 +56,7 @@ class PlyValues {
     return 0;
   }
   [[noreturn]] void fail(std::string_view element, std::uint64_t record, const std::string& why) const {
-    throw core::InputError(where_, "PLY " + std::string(element) + " " + std::to_string(record) + ": " + why);
+    throw core::InputError(where_, std::string("PLY ").append(element) + " " + std::to_string(record) + ": " + why);
   }
   std::string_view body_;
   PlyFormat format_;

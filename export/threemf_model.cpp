@@ -18,26 +18,33 @@ struct Parser {
   std::vector<geom::Vec3>* group = nullptr;  // the <basematerials> or <colorgroup> open
   std::size_t vertices = 0, triangles = 0;
 
+  // "<name" of a tag, for messages. Built by appending: GCC 12 warns falsely (-Wrestrict) on
+  // "<" + std::string.
+  static std::string tag(const XmlTag& t) {
+    std::string s = "<";
+    s += t.name;
+    return s;
+  }
   [[noreturn]] void fail(const std::string& why) const { throw core::InputError(where, "3MF model: " + why); }
 
   std::string_view required(const XmlTag& t, std::string_view name) const {
     const auto v = xml_attribute(t.text, name);
-    if (!v) fail("<" + std::string(t.name) + "> without " + std::string(name));
+    if (!v) fail(tag(t) + "> without " + std::string(name));
     return *v;
   }
   double real(const XmlTag& t, std::string_view name) const {
     const auto v = parse_float_number(required(t, name));
-    if (!v) fail("<" + std::string(t.name) + "> " + std::string(name) + " is not a finite number");
+    if (!v) fail(tag(t) + "> " + std::string(name) + " is not a finite number");
     return *v;
   }
   std::int64_t integer(const XmlTag& t, std::string_view name) const {
     const auto v = parse_integer(required(t, name));
-    if (!v) fail("<" + std::string(t.name) + "> " + std::string(name) + " is not an integer");
+    if (!v) fail(tag(t) + "> " + std::string(name) + " is not an integer");
     return *v;
   }
   std::uint64_t id(const XmlTag& t, std::string_view name) const {
     const std::int64_t v = integer(t, name);
-    if (v < 0) fail("<" + std::string(t.name) + "> " + std::string(name) + " is negative");
+    if (v < 0) fail(tag(t) + "> " + std::string(name) + " is negative");
     return std::uint64_t(v);
   }
 
@@ -49,10 +56,10 @@ struct Parser {
     std::size_t at = 0;
     for (int i = 0; i < 12; ++i) {
       const auto v = parse_float_number(next_word(*text, at));
-      if (!v) fail("<" + std::string(t.name) + "> transform is not 12 finite numbers");
+      if (!v) fail(tag(t) + "> transform is not 12 finite numbers");
       m(i % 3, i / 3) = *v;
     }
-    if (!next_word(*text, at).empty()) fail("<" + std::string(t.name) + "> transform is not 12 numbers");
+    if (!next_word(*text, at).empty()) fail(tag(t) + "> transform is not 12 numbers");
     return m;
   }
 
@@ -73,7 +80,7 @@ struct Parser {
       ok = ok && x;
       v[k] = unsigned(x.value_or(0));
     }
-    if (!ok) fail("<" + std::string(t.name) + "> " + std::string(attribute) + " '" + std::string(c.substr(0, 20)) + "' is not #RRGGBB");
+    if (!ok) fail(tag(t) + "> " + std::string(attribute) + " '" + std::string(c.substr(0, 20)) + "' is not #RRGGBB");
     group->push_back(geom::Vec3(v[0], v[1], v[2]) / 255.0);
   }
 
@@ -139,7 +146,7 @@ ThreeMfModel parse_3mf_model(std::string_view text, const std::string& where, co
   if (!root || root->is_end || root->name != "model") p.fail("the model part does not start with <model>");
   if (const auto unit = xml_attribute(root->text, "unit")) {  // absent: millimetres, the specification's default
     const auto mm = millimetres_per_3mf_unit(*unit);
-    if (!mm) p.fail("unknown 3MF unit '" + std::string(unit->substr(0, 40)) + "'");
+    if (!mm) p.fail(std::string("unknown 3MF unit '") + std::string(unit->substr(0, 40)) + "'");
     p.model.millimetres_per_unit = *mm;
   }
   while (const auto t = next_tag(text, at, &cut_off)) {

@@ -205,8 +205,11 @@ TEST_F(OutputFolderRuns, BatchOfLikeNamedSpecsWritesOneFolderEachInsideDir) {
                                         (b / "__").string(), (b / "x-4").string()}));
   for (const std::string& o : outs) EXPECT_TRUE(fs::is_regular_file(fs::path(o) / "manifest.json")) << o;
   // nothing written anywhere but under DIR
-  for (const auto& [rel, what] : snapshot(dir))
-    if (rel.rfind("out", 0) != 0) EXPECT_TRUE(before_parent.count(rel)) << rel;
+  for (const auto& [rel, what] : snapshot(dir)) {
+    if (rel.rfind("out", 0) != 0) {
+      EXPECT_TRUE(before_parent.count(rel)) << rel;
+    }
+  }
   EXPECT_EQ(hidden_leftovers(dir), std::vector<std::string>{});
 }
 

@@ -20,7 +20,7 @@ TEST_F(AtomicWrites, EveryFormatFailingOntoADirectoryLeavesNoTrace) {
   const auto parts = three_parts();
   for (const auto f : export_::all_formats()) {
     SCOPED_TRACE(std::string(export_::format_name(f)));
-    const auto target = dir / ("scene" + std::string(export_::extension(f)));
+    const auto target = dir / std::string("scene").append(export_::extension(f));
     fs::create_directories(target / "occupied");
     EXPECT_THROW(export_::write_mesh(parts, target, f), export_::ExportError);
     EXPECT_EQ(listing(), std::vector<std::string>{target.filename().string()});
@@ -37,7 +37,7 @@ TEST_F(AtomicWrites, ObjWhoseMaterialFileCannotBePlacedWritesNeitherFile) {
 TEST_F(AtomicWrites, MissingDirectoryIsAnExportErrorAndCreatesNothing) {
   for (const auto f : export_::all_formats()) {
     SCOPED_TRACE(std::string(export_::format_name(f)));
-    EXPECT_THROW(export_::write_mesh(three_parts(), dir / "no" / ("x" + std::string(export_::extension(f))), f),
+    EXPECT_THROW(export_::write_mesh(three_parts(), dir / "no" / std::string("x").append(export_::extension(f)), f),
                  export_::ExportError);
   }
   EXPECT_TRUE(listing().empty());

@@ -36,7 +36,7 @@ class OutputFolderTest : public ScratchDir {
     std::ofstream(p) << text;
     return p;
   }
-  static std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+  static std::string q(const std::filesystem::path& p) { return std::string("'").append(p.string()).append("'"); }
   // `screwmesh run SPECS --out OUT` (paths quoted for the shell), prefixed by `pre` (e.g. ulimit).
   CliResult run(const std::string& specs, const std::filesystem::path& out, const std::string& pre = "") {
     return run_cli_prefixed(pre, "run " + specs + " --out " + q(out));

@@ -49,9 +49,8 @@ static_assert(std::size(kReaders) == std::variant_size_v<pipeline::Task>);
 }  // namespace
 
 pipeline::Task read_task(const std::string& kind, const json& j, const std::string& path) {
-  const auto& kinds = pipeline::task_kinds();
-  for (std::size_t i = 0; i < kinds.size(); ++i)
-    if (kinds[i].name == kind) return kReaders[i](j, path);
+  if (const pipeline::TaskKind* k = pipeline::find_task_kind(kind))
+    return kReaders[std::size_t(k - pipeline::task_kinds().data())](j, path);
   throw core::InputError(path, "unknown task kind \"" + kind + "\"");
 }
 

@@ -127,9 +127,7 @@ pipeline::ModelOptions model_options(const json& j, const std::string& task_kind
   if (j.contains("solids")) {
     o.solids = list_of(j["solids"], "solids", kSolids);
   } else {
-    const auto& kinds = pipeline::task_kinds();
-    const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const auto& k) { return k.name == task_kind; });
-    o.solids = names_of(kind->default_solids, [](std::string_view n) { return n; });
+    o.solids = names_of(pipeline::find_task_kind(task_kind)->default_solids, [](std::string_view n) { return n; });
   }
   if (j.contains("scale_mm")) o.scale_mm = positive(j["scale_mm"], "scale_mm");
   if (j.contains("thickness_mm")) o.thickness_mm = positive(j["thickness_mm"], "thickness_mm");

@@ -6,6 +6,7 @@
 
 #include "model_scale.h"
 #include "model_stages.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/mesh/bennett_link_parts.h"
 #include "screwmesh/mesh/conoid_solid.h"
@@ -17,7 +18,6 @@
 #include "screwmesh/figures/figure_presets.h"
 #include "screwmesh/figures/perez_gracia_figures.h"
 #include "side_by_side.h"
-#include "task_errors.h"
 
 namespace screwmesh::pipeline {
 
@@ -66,27 +66,24 @@ struct Linkage {
   double scale = 1.0;  // mm per input unit
 };
 
-// The Bennett linkage of the two dyads, scaled to the model (mm).
-Linkage scaled_linkage(const geom::RRSynthesis& syn, const ModelOptions& options) {
+// The Bennett linkage of the synthesis' two dyads with every length times k. That the dyads form
+// none is the task's doing, so the refusal names "task".
+geom::BennettLinkage linkage_of(const geom::RRSynthesis& syn, double k) {
   const auto& d1 = syn.dyads[0].world, &d2 = syn.dyads[1].world;
-  // The synthesis found the dyads; that they form no Bennett linkage is the task's doing.
-  const auto unit = from_task([&] {
-    try {
-      return geom::BennettLinkage::from_dyads(d1.fixed_axis, d1.moving_axis, d2.fixed_axis, d2.moving_axis, 1e-7);
-    } catch (const core::InputError& e) {
-      throw core::InputError("", e.reason);
-    }
-  });
+  try {
+    return geom::BennettLinkage::from_dyads(scaled(d1.fixed_axis, k), scaled(d1.moving_axis, k),
+                                            scaled(d2.fixed_axis, k), scaled(d2.moving_axis, k), 1e-7);
+  } catch (const core::InputError& e) {
+    throw core::InputError("task", e.reason);
+  }
+}
+
+// The Bennett linkage of the two dyads, scaled to the model (mm). k × moment is exact at k = 1,
+// so the unit linkage is the input's own.
+Linkage scaled_linkage(const geom::RRSynthesis& syn, const ModelOptions& options) {
+  const geom::BennettLinkage unit = linkage_of(syn, 1.0);
   const double k = model_scale(options, 2.0 * std::max(unit.a, unit.b));
-  auto linkage = from_task([&] {
-    try {
-      return geom::BennettLinkage::from_dyads(scaled(d1.fixed_axis, k), scaled(d1.moving_axis, k),
-                                              scaled(d2.fixed_axis, k), scaled(d2.moving_axis, k), 1e-7);
-    } catch (const core::InputError& e) {
-      throw core::InputError("", e.reason);
-    }
-  });
-  return {std::move(linkage), k * std::max(unit.a, unit.b), k};
+  return {linkage_of(syn, k), k * std::max(unit.a, unit.b), k};
 }
 
 // The figures of Perez Gracia Figs. 2.6, 3.1, 3.2, 4.5, 6.1-6.5 (and the older names of three of

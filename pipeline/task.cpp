@@ -21,6 +21,12 @@ const std::vector<std::string_view>& solid_names() {
   return names;
 }
 
+const TaskKind* find_task_kind(std::string_view name) {
+  for (const TaskKind& k : task_kinds())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
 const TaskKind& kind_of(const Task& t) { return task_kinds()[t.index()]; }
 
 }  // namespace screwmesh::pipeline

@@ -45,6 +45,8 @@ struct TaskKind {
 const std::vector<TaskKind>& task_kinds();
 // Every solid a job can make (the union of the kinds' solids), in spec order.
 const std::vector<std::string_view>& solid_names();
+// The kind named `name`, or nullptr when no kind is; its index is that of its Task alternative.
+const TaskKind* find_task_kind(std::string_view name);
 // The kind of t (task_kinds()[t.index()]).
 const TaskKind& kind_of(const Task& t);
 

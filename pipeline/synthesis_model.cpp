@@ -125,6 +125,33 @@ void add_figures(Model& m, const geom::RRSynthesis& syn, const Linkage& l, const
     if (preset.moves && preset.of(PresetSource::bennett_linkage)) m.motions[preset.name] = linkage_at;
 }
 
+// The keys of motion.glb: one a degree over a full turn, or over the widest free range (none when
+// the links collide everywhere).
+std::optional<LinkageMotion> linkage_motion(const mesh::BennettLinkParts& links, const geom::BennettLinkage& linkage,
+                                            const AssemblyReport& sweep) {
+  std::array<double, 2> range{0.0, 360.0};
+  if (!sweep.full_turn) {
+    if (sweep.collision_free_ranges_deg.empty()) return std::nullopt;
+    range = sweep.collision_free_ranges_deg.front();
+    for (const auto& r : sweep.collision_free_ranges_deg)
+      if (r[1] - r[0] > range[1] - range[0]) range = r;
+  }
+  LinkageMotion motion;
+  motion.full_turn = sweep.full_turn;
+  const auto parts = link_parts(links.links);
+  std::copy(parts.begin(), parts.end(), motion.links.begin());
+  const int steps = std::max(1, int(std::ceil(range[1] - range[0] - 1e-9)));
+  for (int k = 0; k <= steps; ++k) {
+    const double deg = range[0] + (range[1] - range[0]) * k / steps;
+    const auto axes = linkage.at(linkage.reference_angle + deg * kDeg).axes;
+    std::array<geom::RigidTransform, 4> pose;
+    for (int i = 0; i < 4; ++i) pose[i] = mesh::link_motion(links, i, axes);
+    motion.theta_deg.push_back(deg);
+    motion.poses.push_back(pose);
+  }
+  return motion;
+}
+
 // The solids the options name, in their order.
 void add_solids(Model& m, const ModelOptions& options, const geom::BennettPose& pose, double size,
                 const core::TriangleMesh& cylindroid_solid, const mesh::BennettLinkParts& links,
@@ -189,6 +216,7 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
     sweep.input_angle_deg = angle_deg;  // from the build pose (position 1)
     m.report.assembly = sweep;
   }
+  if (want_links) m.motion = linkage_motion(links, l.linkage, sweep);
   add_figures(m, syn, l, surface, links, posed, assembled, options.chordal_error_mm);
   return m;
 }

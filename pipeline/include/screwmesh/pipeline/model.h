@@ -11,6 +11,7 @@
 
 #include "screwmesh/core/part.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
+#include "screwmesh/geom/rigid_transform.h"
 #include "screwmesh/geom/rr_synthesis.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 #include "screwmesh/raytrace/figure.h"
@@ -37,8 +38,19 @@ struct Report {
   std::optional<AssemblyReport> assembly;                        // when the assembly is made
 };
 
+// The linkage's motion, for motion.glb: the four links at the build pose (mm, world frame) and,
+// per key, the rigid motion (mm) that carries each link from the build pose to the key's pose.
+// The keys run one a degree over a full turn, or over the widest collision-free range.
+struct LinkageMotion {
+  std::array<core::Part, 4> links;
+  std::vector<double> theta_deg;                           // input angle of each key, from the build pose
+  std::vector<std::array<geom::RigidTransform, 4>> poses;  // per key, link i's motion
+  bool full_turn = false;                                  // the keys close a full turn
+};
+
 struct Model {
   Report report;
+  std::optional<LinkageMotion> motion;  // synthesis tasks whose links are made
   std::vector<core::Part> parts;     // the solids, in millimetres, each checked and exported alone
   std::vector<core::Part> assembly;  // when not empty: parts checked and exported together as "assembly"
   // Figure scenes by preset name: geometry, lines and view; the job adds size and look.

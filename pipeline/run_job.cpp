@@ -7,6 +7,7 @@
 
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/export/write_motion_glb.h"
 #include "screwmesh/export/write_part_files.h"
 #include "screwmesh/figures/figure_presets.h"
 #include "screwmesh/mesh/mesh_validity.h"
@@ -44,7 +45,24 @@ void require_valid(const Model& model) {
     if (!w.empty()) throw InvalidMeshError(w);
 }
 
-// Every solid checked, then written in every format.
+// motion.glb's pace: the input joint turns 60° a second, a full turn in 6 s.
+constexpr double kMotionDegreesPerSecond = 60.0;
+
+// DIR/motion.glb: the links through the motion's keys, key 0 at time 0 (CONTRACT.md). Its links
+// need no check of their own: the collision sweep that found the keys' range counts a link that
+// is not a valid solid as colliding everywhere, so a motion exists only for valid links.
+MeshOutput motion_stage(const LinkageMotion& motion, const fs::path& root, core::AtomicOutput& out) {
+  export_::PartsMotion keys;
+  for (std::size_t k = 0; k < motion.theta_deg.size(); ++k) {
+    keys.times_s.push_back((motion.theta_deg[k] - motion.theta_deg.front()) / kMotionDegreesPerSecond);
+    keys.poses.emplace_back(motion.poses[k].begin(), motion.poses[k].end());
+  }
+  const fs::path path = root / "motion.glb";
+  return {fs::relative(path, root), "motion", export_::MeshFormat::glb,
+          export_::write_motion_glb(motion.links, keys, "cycle", path, out)};
+}
+
+// Every solid checked, then written in every format, and the linkage's motion.
 std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const fs::path& root) {
   require_valid(model);
   core::AtomicOutput out;
@@ -57,6 +75,7 @@ std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const f
       rows.push_back({fs::relative(path, root), "assembly", f, export_::write_mesh(model.assembly, path, f, out)});
     }
   }
+  if (model.motion) rows.push_back(motion_stage(*model.motion, root, out));
   out.commit();
   return rows;
 }
@@ -87,6 +106,8 @@ raytrace::Figure styled(raytrace::Figure fig, const FigureRequest& f) {
   fig.options.height = f.height;
   fig.options.samples_per_pixel = f.samples;
   fig.options.background = f.transparent ? raytrace::Background::transparent : raytrace::Background::white;
+  fig.text = f.text;
+  fig.format = f.format;
   return fig;
 }
 
@@ -116,7 +137,7 @@ std::vector<FigureOutput> figure_stage(const Job& job, const Model& model, const
     const bool still = model.scenes.count(f.preset) || f.preset == figures::presets::parts;
     const auto motion = model.motions.find(f.preset);
     if (still && f.frames == 0) {  // a still unless frames are asked for
-      const fs::path path = dir / (f.name + ".png");
+      const fs::path path = dir / (f.name + raytrace::figure_extension(f.format));
       raytrace::write_figure(styled(scene_for(f, model, field), f), path);
       row(path, f);
     } else if (motion != model.motions.end()) {  // a preset that only moves is a sequence anyway

@@ -1,0 +1,133 @@
+// The clearance coupon: lathed pins and rings, the rings' marks fused by a union.
+#include "screwmesh/mesh/clearance_coupon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/mesh/chordal_segments.h"
+#include "screwmesh/mesh/lathe_mesh.h"
+#include "screwmesh/mesh/mesh_union.h"
+#include "screwmesh/mesh/rod_mesh.h"
+#include "screwmesh/mesh/transform_mesh.h"
+
+namespace screwmesh::mesh {
+namespace {
+
+using geom::Vec3;
+
+constexpr double kFoot = 0.8;       // vertical band of the collar and of the ring's bottom (mm)
+constexpr double kRim = 0.8;        // vertical rim of the head (mm)
+constexpr double kLip = 1.5;        // collar and head radius beyond the pin (mm)
+constexpr double kWall = 5.0;       // ring's outer radius beyond the pin (mm)
+constexpr double kDotRadius = 0.6;  // marks (mm)
+constexpr double kDotHeight = 0.8;
+constexpr double kDotInset = 0.35;  // from the ring's outer edge (mm)
+constexpr double kGapBetween = 3.0;  // between neighbouring rings (mm)
+// The dots' rings of vertices start off the lathe's reference direction (no coincident rays).
+constexpr double kDotPhase = 0.2718;
+
+void check(const ClearanceCouponOptions& o) {
+  if (o.clearances.empty()) throw core::InputError("clearances", "no clearance to make a joint for");
+  for (std::size_t k = 0; k < o.clearances.size(); ++k)
+    if (!(o.clearances[k] > 0 && o.clearances[k] <= 0.45))
+      throw core::InputError(core::element("clearances", k), "must be in (0, 0.45] mm");
+  if (!(o.pin_radius >= 1 && std::isfinite(o.pin_radius))) throw core::InputError("pin_radius", "must be >= 1 mm");
+  if (!(o.bearing_length >= 0.8 && std::isfinite(o.bearing_length)))
+    throw core::InputError("bearing_length", "must be >= 0.8 mm");
+  if (!(o.chordal_error > 0 && std::isfinite(o.chordal_error)))
+    throw core::InputError("chordal_error", "must be a length > 0");
+}
+
+// The heights of one joint (mm). The cones are at 45°: the ring's countersinks follow the pin's
+// collar and head at a horizontal offset s = √2 g, i.e. at the normal gap g.
+struct JointProfile {
+  double r, hole, lip, outer, s;
+  double cone_top, bearing_bottom, bearing_top, head_bottom, head_rim, top;
+};
+
+JointProfile profile_of(const CouponJoint& j, double bearing_length) {
+  JointProfile p;
+  p.r = j.pin_radius;
+  p.hole = j.hole_radius;
+  p.lip = p.r + kLip;
+  p.outer = j.outer_radius;
+  p.s = std::sqrt(2.0) * j.axial_gap;
+  p.cone_top = kFoot + (p.lip - p.r);                   // the collar's cone meets the pin
+  p.bearing_bottom = kFoot + p.lip + p.s - p.hole;      // the lower countersink meets the hole
+  p.bearing_top = p.bearing_bottom + bearing_length;
+  p.head_bottom = p.bearing_top + p.s - j.clearance;    // the head's cone leaves the pin
+  p.head_rim = p.head_bottom + (p.lip - p.r);           // … and reaches its rim, level with the ring's top
+  p.top = p.head_rim + kRim;
+  return p;
+}
+
+// The pin: collar on the bed, shaft, head; a genus-0 profile from pole to pole, inscribed.
+core::TriangleMesh pin_of(const Vec3& at, const JointProfile& p, int n) {
+  return lathe_mesh(at, Vec3::UnitZ(),
+                    {{0, 0}, {p.lip, 0}, {p.lip, kFoot}, {p.r, p.cone_top}, {p.r, p.head_bottom},
+                     {p.lip, p.head_rim}, {p.lip, p.top}, {0, p.top}},
+                    n);
+}
+
+// The ring: its inner surfaces circumscribe their circles (vertex radius / cos(π/n)), so that
+// against the inscribed pin every gap is at least its nominal value at every angle.
+core::TriangleMesh ring_of(const Vec3& at, const JointProfile& p, int n) {
+  const double k = 1.0 / std::cos(M_PI / n);
+  const double bottom_inner = p.lip + p.s, top_inner = p.lip + p.s;
+  return lathe_mesh(at, Vec3::UnitZ(),
+                    {{k * bottom_inner, 0}, {p.outer, 0}, {p.outer, p.head_rim}, {k * top_inner, p.head_rim},
+                     {k * p.hole, p.bearing_top}, {k * p.hole, p.bearing_bottom}, {k * bottom_inner, kFoot}},
+                    n);
+}
+
+// count dots on the ring's top, on a circle between its countersink and its outer edge.
+std::vector<core::TriangleMesh> marks_of(const Vec3& at, const JointProfile& p, int count, double chordal_error) {
+  const double rm = p.outer - kDotRadius - kDotInset;
+  const double step = (2 * kDotRadius + 0.8) / rm;  // 0.8 mm between dots
+  const int n = circle_segments(kDotRadius, chordal_error, 8);
+  std::vector<core::TriangleMesh> dots;
+  for (int d = 0; d < count; ++d) {
+    const double phi = -0.5 * M_PI + (d - 0.5 * (count - 1)) * step;  // centred on −Y, the coupon's front
+    const Vec3 c = at + Vec3(rm * std::cos(phi), rm * std::sin(phi), 0);
+    dots.push_back(rod_mesh(c + Vec3(0, 0, p.head_rim - 0.4), c + Vec3(0, 0, p.head_rim + kDotHeight), kDotRadius, n,
+                            kDotPhase));
+  }
+  return dots;
+}
+
+}  // namespace
+
+ClearanceCoupon clearance_coupon(const ClearanceCouponOptions& o) {
+  check(o);
+  ClearanceCoupon coupon;
+  const double outer = o.pin_radius + kWall;
+  const int n = circle_segments(outer, o.chordal_error, 12);
+  const double pitch = 2 * outer + kGapBetween;
+  const std::size_t count = o.clearances.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    CouponJoint j;
+    j.clearance = o.clearances[k];
+    j.axial_gap = o.axial_gap > 0 ? o.axial_gap : std::max(2 * j.clearance, 0.4);
+    j.axis_point = Vec3((double(k) - 0.5 * double(count - 1)) * pitch, 0, 0);
+    j.pin_radius = o.pin_radius;
+    j.hole_radius = o.pin_radius + j.clearance;
+    j.outer_radius = outer;
+    j.marks = int(k) + 1;
+    const JointProfile p = profile_of(j, o.bearing_length);
+    j.bearing_bottom = p.bearing_bottom;
+    j.bearing_top = p.bearing_top;
+    // The ring's top must keep the dots clear of the countersink, 0.2 mm either side.
+    if (!((p.lip + p.s) / std::cos(M_PI / n) + 0.2 <= outer - 2 * kDotRadius - kDotInset))
+      throw core::InputError(o.axial_gap > 0 ? "axial_gap" : core::element("clearances", k),
+                             "leaves the ring's top too narrow for its marks");
+    std::vector<core::TriangleMesh> ring = marks_of(j.axis_point, p, j.marks, o.chordal_error);
+    ring.insert(ring.begin(), ring_of(j.axis_point, p, n));
+    coupon.mesh = append_mesh(append_mesh(std::move(coupon.mesh), pin_of(j.axis_point, p, n)), mesh_union(ring));
+    coupon.joints.push_back(j);
+  }
+  return coupon;
+}
+
+}  // namespace screwmesh::mesh

@@ -164,19 +164,28 @@ TEST_F(RunMotionGlb, NeighbouringLinksTurnAboutOneFixedAxis) {
     }
     ASSERT_GT(largest, 5 * kDeg);
     const geom::Line axis = geom::FiniteScrew::from_transform(relative(ref) * q0.inverse()).axis_line();
-    double worst_direction = 0, worst_moment = 0, worst_slide = 0;
+    double worst_direction = 0, worst_moment = 0, worst_slide = 0, worst_fixed = 0;
     for (std::size_t key = 1; key < k.times.size(); ++key) {
       const geom::FiniteScrew s = geom::FiniteScrew::from_transform(relative(key) * q0.inverse());
-      if (s.angle < 2 * kDeg) continue;  // the axis of a tiny turn is ill-conditioned in floats
+      // Every key leaves the axis where it is (points 100 mm apart on it)...
+      const geom::Vec3 foot = axis.direction.cross(axis.moment);
+      for (const double along : {-50.0, 50.0}) {
+        const geom::Vec3 p = foot + along * axis.direction;
+        worst_fixed = std::max(worst_fixed, ((relative(key) * q0.inverse()).apply_point(p) - p).norm());
+      }
+      // ...and, where it turns enough for floats to place its own axis (the joint may come back
+      // to its key-0 angle), that axis is the reference one.
+      if (s.angle < 0.5 * kDeg) continue;
       geom::Line l = s.axis_line();
       if (l.direction.dot(axis.direction) < 0) l = {-l.direction, -l.moment};
       worst_direction = std::max(worst_direction, (l.direction - axis.direction).norm());
       worst_moment = std::max(worst_moment, (l.moment - axis.moment).norm());
       worst_slide = std::max(worst_slide, std::abs(s.translation));
     }
-    EXPECT_LT(worst_direction, 2e-5);  // measured 1-3e-6: floats
-    EXPECT_LT(worst_moment, 1e-3);     // mm; measured 3-7e-5
+    EXPECT_LT(worst_direction, 2e-5);  // measured 2-7e-6 (floats; worst at the 1° keys)
+    EXPECT_LT(worst_moment, 1e-3);     // mm; measured 0.7-1.1e-4
     EXPECT_LT(worst_slide, 1e-4);      // mm; measured 2-4e-6
+    EXPECT_LT(worst_fixed, 1e-4);      // mm; measured 6-9e-6
   }
 }
 

@@ -38,7 +38,8 @@ struct Keys {
 
 class RunMotionGlb : public ::testing::Test {
  protected:
-  // The default sample without its figures (the files do not depend on them), run twice.
+  // The default sample without its figures (the files do not depend on them), run once for the
+  // suite (ctest runs each test in a process of its own).
   static void SetUpTestSuite() {
     root = fs::temp_directory_path() / ("screwmesh-motion-glb-" + std::to_string(::getpid()));
     fs::remove_all(root);
@@ -47,10 +48,12 @@ class RunMotionGlb : public ::testing::Test {
     json spec = json::parse(in);
     spec.erase("figures");
     std::ofstream(root / "spec.json") << spec.dump();
-    for (const char* out : {"a", "b"}) {
-      const CliResult r = run_cli("run '" + (root / "spec.json").string() + "' --out '" + (root / out).string() + "'");
-      if (r.exit_code != 0) failure += r.err;
-    }
+    failure = run("a");
+  }
+  // Runs the spec into root/out; its standard error when it fails, else "".
+  static std::string run(const std::string& out) {
+    const CliResult r = run_cli("run '" + (root / "spec.json").string() + "' --out '" + (root / out).string() + "'");
+    return r.exit_code == 0 ? "" : r.err + " ";
   }
   static void TearDownTestSuite() { fs::remove_all(root); }
   void SetUp() override { ASSERT_EQ(failure, "") << "screwmesh run failed"; }
@@ -228,6 +231,7 @@ TEST_F(RunMotionGlb, NoTwoLinksMeetAtAnyKey) {
 }
 
 TEST_F(RunMotionGlb, TwoRunsWriteTheSameBytes) {
+  ASSERT_EQ(run("b"), "");
   const std::string a = slurp(motion_file()), b = slurp(root / "b" / "motion.glb");
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == b);

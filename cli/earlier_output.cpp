@@ -8,6 +8,7 @@
 
 #include "dir_lock.h"
 #include "json_io.h"
+#include "report_html.h"
 
 namespace screwmesh::cli {
 
@@ -15,8 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Every run writes these beside the paths its manifest lists.
-const std::set<std::string> kAlwaysWritten = {"manifest.json", "report.json"};
+// Every run writes these beside the paths its manifest lists, and report.html's assets in
+// kReportAssets (report_html.h), all of whose files are the run's.
+const std::set<std::string> kAlwaysWritten = {"manifest.json", "report.json", "report.html"};
 
 // A manifest is read whole to be judged; a larger one is no manifest this tool wrote.
 constexpr std::uintmax_t kManifestMaxBytes = 64u << 20;
@@ -95,8 +97,9 @@ std::string single_in_the_way(const fs::path& dir, const fs::path& own) {
     for (fs::path p = fs::path(f).parent_path(); !p.empty(); p = p.parent_path()) folders.insert(p.string());
   for (const fs::path& rel : entries) {
     const fs::file_status s = fs::symlink_status(dir / rel);
-    const bool ours = fs::is_directory(s) ? folders.count(rel.string()) > 0
-                                          : fs::is_regular_file(s) && files.count(rel.string()) > 0;
+    const bool assets = rel == kReportAssets ? fs::is_directory(s) : rel.parent_path() == kReportAssets && fs::is_regular_file(s);
+    const bool ours = assets || (fs::is_directory(s) ? folders.count(rel.string()) > 0
+                                                     : fs::is_regular_file(s) && files.count(rel.string()) > 0);
     if (!ours) return rel.string() + ": not part of the earlier screwmesh output (its manifest.json does not list it)";
   }
   return "";

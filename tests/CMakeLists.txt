@@ -17,6 +17,11 @@ endfunction()
 screwmesh_test_suite(core_tests core screwmesh_core)
 screwmesh_test_suite(geom_tests geom screwmesh_geom)
 screwmesh_test_suite(cli_tests cli screwmesh_cli)
+# report.html in headless Chromium (issue 18, tests/cli/report_browser.js): every run sample's
+# page; fails, never skips, without node, playwright-core or chromium (scripts/setup installs them).
+add_test(NAME report_browser COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.js
+         $<TARGET_FILE:screwmesh> ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_browser PROPERTIES TIMEOUT 600)
 # Data flows one way: no module includes one above it (docs/architecture.md).
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
 # Suites of the optional modules, once their library exists.

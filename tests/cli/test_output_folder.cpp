@@ -24,12 +24,13 @@ std::set<std::string> listed(const fs::path& out) {
   return paths;
 }
 
-// Every regular file under out but the manifest and report (and an OBJ's materials): exactly
-// what the manifest lists.
+// Every regular file under out but the manifest and reports (report.json, report.html and its
+// report-assets/) and an OBJ's materials: exactly what the manifest lists.
 void expect_whole_output(const fs::path& out) {
   std::set<std::string> files;
   for (const auto& [rel, what] : snapshot(out))
-    if (what != "<dir>" && rel != "manifest.json" && rel != "report.json" && fs::path(rel).extension() != ".mtl")
+    if (what != "<dir>" && rel != "manifest.json" && rel != "report.json" && rel != "report.html" &&
+        !rel.starts_with("report-assets/") && fs::path(rel).extension() != ".mtl")
       files.insert(rel);
   EXPECT_EQ(files, listed(out));
 }

@@ -170,7 +170,8 @@ TEST_F(OutputFolderRuns, TwoRunsAtOnceNeverMix) {
     const int ca = a.wait(), cb = b.wait();
     EXPECT_TRUE((ca == 0 || ca == 2) && (cb == 0 || cb == 2) && (ca == 0 || cb == 0)) << ca << " " << cb;
     std::set<std::string> names;
-    for (const auto& [rel, what] : snapshot(out)) names.insert(rel);
+    for (const auto& [rel, what] : snapshot(out))
+      if (rel != "report.html" && !rel.starts_with("report-assets")) names.insert(rel);  // the same in both
     const std::set<std::string> stl_only{"manifest.json", "report.json", "tetrahedron.stl"},
         ply_only{"manifest.json", "report.json", "tetrahedron.ply"};
     EXPECT_TRUE(names == stl_only || names == ply_only) << ::testing::PrintToString(names);

@@ -1,0 +1,184 @@
+// report.html (issue 18): its cells hold report.json's values exactly and every value is shown;
+// a residual over its tolerance is marked failed; text is escaped; the page and its assets are
+// staged like every file of the run, and without the three.js bundle the report says there is
+// no 3D view. The page in a real browser: tests/cli/report_browser.js (ctest report_browser).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+
+#include "cli_runner.h"
+#include "report_html.h"
+#include "scratch_dir.h"
+#include "simple_meshes.h"
+#include "subcommands.h"
+#include "write_report.h"
+
+namespace screwmesh::test {
+namespace {
+
+namespace fs = std::filesystem;
+using cli::json;
+
+// A report as report_json writes one: the synthesis of Tsai and Roth's task (samples/default.json)
+// and an assembly with numbers whose shortest spelling is long.
+json synthesis_report() {
+  const json task = json::parse(slurp(fs::path(SCREWMESH_SOURCE_DIR) / "samples" / "default.json"))["task"];
+  json report = {{"synthesis", cli::compute_synth(task)}, {"task_kind", "relative_screws"}, {"scale_mm", 20.0}};
+  report["assembly"] = {{"samples", 36},
+                        {"full_turn", false},
+                        {"collision_free_ranges_deg", {{160.0, 289.99999999999994}, {330.0, 450.0}}},
+                        {"input_angle_deg", 225.0},
+                        {"min_clearance_mm", 0.1 + 0.2},
+                        {"certified", true},
+                        {"some_new_number", -0.0}};
+  return report;
+}
+
+json manifest() {
+  return {{"outputs", {{{"path", "link 1#.stl"}, {"part", "link-1"}, {"format", "stl"}, {"triangles", 696}, {"valid", true}}}},
+          {"figures", {{{"path", "figures/a.png"}, {"width", 640}, {"height", 360}}}}};
+}
+
+std::string page_of(const json& report, const json& spec = {{"description", "d"}, {"task", {{"k", 1}}}}) {
+  return cli::report_html({spec, report, manifest(), cli::ReportView{"motion.glb", true, {0.0, 1.0}, ""}, true});
+}
+
+// Every (pointer, text) of a cell naming a pointer into report.json.
+std::vector<std::pair<std::string, std::string>> cells(const std::string& html) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const std::regex cell(R"re(data-ptr="([^"]*)">([^<]*)</td>)re");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), cell); it != std::sregex_iterator(); ++it)
+    out.emplace_back((*it)[1], (*it)[2]);
+  return out;
+}
+
+// Every leaf of j (an array of numbers counts as one), as report_tables.cpp walks it.
+void leaves(const json& j, const std::string& ptr, std::set<std::string>& out) {
+  const bool numbers = j.is_array() && !j.empty() && std::all_of(j.begin(), j.end(), [](const json& e) { return e.is_number(); });
+  if (j.is_object())
+    for (const auto& [k, v] : j.items()) leaves(v, ptr + "/" + k, out);
+  else if (j.is_array() && !numbers && !j.empty())
+    for (std::size_t i = 0; i < j.size(); ++i) leaves(j[i], ptr + "/" + std::to_string(i), out);
+  else
+    out.insert(ptr);
+}
+
+TEST(ReportHtml, CellsHoldReportJsonsValuesExactlyAndShowEveryOne) {
+  const json report = synthesis_report();
+  const auto shown = cells(page_of(report));
+  ASSERT_GT(shown.size(), 80u);
+  std::set<std::string> pointers;
+  for (const auto& [ptr, text] : shown) {
+    const json& v = report.at(json::json_pointer(ptr));
+    // The text parses back to the very same double (bit for bit, -0.0 included), not a rounding.
+    if (v.is_string()) EXPECT_EQ(text, v.get<std::string>()) << ptr;
+    else EXPECT_EQ(json::parse(text).dump(), v.dump()) << ptr << " shows " << text;
+    pointers.insert(ptr);
+  }
+  std::set<std::string> all;
+  leaves(report, "", all);
+  all.erase("/task_kind");  // in the task section, as text
+  for (const std::string& p : all) EXPECT_TRUE(pointers.count(p)) << p << " is not shown";
+  EXPECT_TRUE(pointers.count("/assembly/min_clearance_mm"));
+  EXPECT_NE(page_of(report).find(">0.30000000000000004</td>"), std::string::npos);
+}
+
+TEST(ReportHtml, ResidualsAreMarkedAgainstTheirTolerance) {
+  json report = synthesis_report();
+  const std::string good = page_of(report);
+  EXPECT_NE(good.find("id=\"verdict\">Every residual is within its tolerance"), std::string::npos);
+  EXPECT_EQ(good.find("✗ fail"), std::string::npos);
+  // A length residual over 1e-9 × max(1, scale) fails; the same as a dimensionless one at 1e-10 passes.
+  const double scale = report["synthesis"]["scale"].get<double>();
+  report["synthesis"]["bennett"]["residuals"]["crank_lengths"] = 1.5e-9 * scale;
+  report["synthesis"]["bennett"]["residuals"]["twists"] = 1e-10;
+  const std::string bad = page_of(report);
+  EXPECT_NE(bad.find("id=\"verdict\">A residual exceeds its tolerance"), std::string::npos);
+  EXPECT_EQ(std::count(bad.begin(), bad.end(), '\n'), std::count(good.begin(), good.end(), '\n')) << "no row added";
+  const auto mark = [&](const std::string& key) {
+    const std::regex row(key + "\">[^<]*</td><td class=\"num tolerance\">[^<]*</td><td class=\"(pass|fail)\">");
+    std::smatch m;
+    return std::regex_search(bad, m, row) ? m[1].str() : "none";
+  };
+  EXPECT_EQ(mark("crank_lengths"), "fail");
+  EXPECT_EQ(mark("twists"), "pass");
+  EXPECT_EQ(mark("link_lengths"), "pass");
+}
+
+TEST(ReportHtml, TextIsEscapedAndPathsAreLinks) {
+  const std::string html = page_of(synthesis_report(), {{"description", "<script>alert('x')</script> & \"y\""}, {"task", {}}});
+  EXPECT_EQ(html.find("<script>alert"), std::string::npos);
+  EXPECT_NE(html.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; &amp; &quot;y&quot;"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"link%201%23.stl\">link 1#.stl</a>"), std::string::npos);
+  EXPECT_NE(html.find("<img src=\"figures/a.png\""), std::string::npos);
+  EXPECT_NE(html.find("data-manifest=\"/outputs/0/triangles\">696</td>"), std::string::npos);
+}
+
+TEST(ReportHtml, Base64IsRfc4648) {
+  EXPECT_EQ(cli::base64(""), "");
+  EXPECT_EQ(cli::base64("f"), "Zg==");
+  EXPECT_EQ(cli::base64("fo"), "Zm8=");
+  EXPECT_EQ(cli::base64("foo"), "Zm9v");
+  EXPECT_EQ(cli::base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(cli::base64(std::string("\xff\x00\x80", 3)), "/wCA");
+}
+
+class WriteReport : public ScratchDir {
+ protected:
+  pipeline::Model model() const {
+    pipeline::Model m;
+    m.parts.push_back({"cylindroid", box_mesh({0, 0, 0}, {10, 20, 30}), {0.8, 0.3, 0.2}});
+    return m;
+  }
+  void write(const char* bundle) {
+    if (bundle) ::setenv("SCREWMESH_REPORT_BUNDLE", bundle, 1);
+    core::AtomicOutput out;
+    cli::write_report(dir, {{"task", {}}}, {{"scale_mm", 1.0}}, {{"outputs", json::array()}, {"figures", json::array()}},
+                      model(), out);
+    EXPECT_FALSE(fs::exists(dir / "report.html")) << "nothing appears before the commit";
+    out.commit();
+    ::unsetenv("SCREWMESH_REPORT_BUNDLE");
+  }
+};
+
+TEST_F(WriteReport, StagesThePageTheBundleAndTheViewsGlb) {
+  std::ofstream(dir / "bundle.js") << "window.SCREWMESH_THREE = {};\n";
+  write((dir / "bundle.js").c_str());
+  EXPECT_EQ(slurp(dir / "report-assets" / "three-viewer.js"), "window.SCREWMESH_THREE = {};\n");
+  const std::string glb = slurp(dir / "report-assets" / "view.glb");
+  ASSERT_EQ(glb.substr(0, 4), "glTF");
+  const std::string view = slurp(dir / "report-assets" / "view.js");
+  EXPECT_NE(view.find("\"glb\":\"" + cli::base64(glb) + "\""), std::string::npos) << "the same glb, in base64";
+  EXPECT_NE(view.find("\"moves\":false"), std::string::npos);
+  const std::string html = slurp(dir / "report.html");
+  EXPECT_NE(html.find("<script src=\"report-assets/three-viewer.js\"></script>"), std::string::npos);
+  EXPECT_NE(html.find("This task has no linkage."), std::string::npos);
+}
+
+TEST_F(WriteReport, WithoutTheBundleThePageSaysThereIsNo3DView) {
+  write((dir / "no-such-bundle.js").c_str());
+  const std::string html = slurp(dir / "report.html");
+  EXPECT_NE(html.find("id=\"no-view\""), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "report-assets" / "three-viewer.js"));
+  EXPECT_FALSE(fs::exists(dir / "report-assets" / "view.js"));
+}
+
+// The run writes the page from the same values as report.json: its cells hold report.json's.
+TEST_F(WriteReport, TheRunsPageHoldsItsReportJson) {
+  const auto r = run_cli("run '" SCREWMESH_SOURCE_DIR "/samples/run_two_screw_cylindroid.json' --out '" +
+                         (dir / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = json::parse(slurp(dir / "out" / "report.json"));
+  const auto shown = cells(slurp(dir / "out" / "report.html"));
+  ASSERT_GT(shown.size(), 10u);
+  for (const auto& [ptr, text] : shown) {
+    const json& v = report.at(json::json_pointer(ptr));
+    EXPECT_EQ(v.is_string() ? json(text).dump() : json::parse(text).dump(), v.dump()) << ptr;
+  }
+  EXPECT_TRUE(fs::exists(dir / "out" / "report-assets" / "three-viewer.js")) << "scripts/setup makes the bundle";
+}
+
+}  // namespace
+}  // namespace screwmesh::test

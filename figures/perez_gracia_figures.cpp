@@ -2,6 +2,8 @@
 #include "screwmesh/figures/perez_gracia_figures.h"
 
 #include <algorithm>
+#include <string>
+#include <utility>
 
 #include "screwmesh/core/part.h"
 #include "screwmesh/figures/cylindroid_view.h"
@@ -20,9 +22,23 @@ double thin(double reach) { return 0.005 * reach; }
 double bold(double reach) { return 0.01 * reach; }
 
 Polyline through(const Vec3& centre, const Vec3& direction, double half, const Vec3& color,
-                 double radius) {
-  return {{centre - half * direction, centre + half * direction}, color, radius};
+                 double radius, std::string label = {}) {
+  return {{centre - half * direction, centre + half * direction}, color, radius, std::move(label)};
 }
+
+using raytrace::LegendEntry;
+using Swatch = raytrace::LegendEntry::Swatch;
+
+// The papers' names (Pango markup): the dyads' axes G1, W1 (the fixed and moving joints of the
+// first RR dyad) and G2, W2, in the pose's order G, W, V, H (= G1, W1, W2, G2); the joints 1-4
+// of the linkage in the same order round the loop.
+constexpr const char* kDyadAxis[4] = {"G<sub>1</sub>", "W<sub>1</sub>", "W<sub>2</sub>", "G<sub>2</sub>"};
+constexpr const char* kJoint[4] = {"joint 1", "joint 2", "joint 3", "joint 4"};
+constexpr const char* kDyad1 = "dyad G<sub>1</sub>W<sub>1</sub>";
+constexpr const char* kDyad2 = "dyad G<sub>2</sub>W<sub>2</sub>";
+constexpr const char* kMaxAxis = "p<sub>max</sub> axis";
+constexpr const char* kMinAxis = "p<sub>min</sub> axis";
+constexpr const char* kNodal = "nodal line";
 
 // The nodal line over the surface's ends z0 ± A (eq. 3.16) and any extra points on it, a little
 // beyond, so that it reads as a line even when A is small.
@@ -36,36 +52,66 @@ Polyline nodal_segment(const geom::TwoScrewCylindroid& c, double reach, const Ve
     hi = std::max(hi, z.dot(p - o));
   }
   const double over = std::max(0.15 * (hi - lo), 0.1 * reach);
-  return {{o + (lo - over) * z, o + (hi + over) * z}, color, bold(reach)};
+  return {{o + (lo - over) * z, o + (hi + over) * z}, color, bold(reach), kNodal};
 }
 
-// The joint axes G, W, V, H of a pose through their feet, coloured by dyad (G–W, H–V).
-void add_joint_axes(Figure& f, const geom::BennettPose& pose, double reach, const FigurePalette& palette) {
+// The joint axes G, W, V, H of a pose through their feet, coloured by dyad (G–W, H–V), named
+// as the dyads' axes (G1, W1, W2, G2) or as the linkage's joints 1-4; the dyads in the legend.
+void add_joint_axes(Figure& f, const geom::BennettPose& pose, double reach, const FigurePalette& palette,
+                    bool as_joints = false) {
   for (int i = 0; i < 4; ++i)
     f.lines.push_back(through(pose.feet[i], pose.axes[i].direction, reach,
-                              i < 2 ? palette.dyad_1 : palette.dyad_2, bold(reach)));
+                              i < 2 ? palette.dyad_1 : palette.dyad_2, bold(reach),
+                              as_joints ? kJoint[i] : kDyadAxis[i]));
+  f.legend.push_back({kDyad1, palette.dyad_1});
+  f.legend.push_back({kDyad2, palette.dyad_2});
 }
 
 // The links as lines: the common normals of consecutive joints, between their feet.
 void add_link_lines(Figure& f, const geom::BennettPose& pose, double reach, const FigurePalette& palette) {
   for (int i = 0; i < 4; ++i)
-    f.lines.push_back({{pose.feet[i], pose.feet[(i + 1) % 4]}, palette.link_line, thin(reach)});
+    f.lines.push_back({{pose.feet[i], pose.feet[(i + 1) % 4]}, palette.link_line, thin(reach), {}});
+  f.legend.push_back({"links (common normals)", palette.link_line});
 }
 
-// The generating screws S_A, S_B (S12, S13 of a synthesis) through their feet.
-void add_screws(Figure& f, const geom::TwoScrewCylindroid& c, double reach, const FigurePalette& palette) {
-  f.lines.push_back(through(c.foot_a, c.screw_a.axis.direction, reach, palette.screw_a, bold(reach)));
-  f.lines.push_back(through(c.foot_b, c.screw_b.axis.direction, reach, palette.screw_b, bold(reach)));
+// The generating screws through their feet: S_A, S_B of ch. 3, or (named_as_synthesis) the
+// relative screws S12, S13 of a synthesis.
+void add_screws(Figure& f, const geom::TwoScrewCylindroid& c, double reach, const FigurePalette& palette,
+                bool named_as_synthesis = true) {
+  const char* a = named_as_synthesis ? "S<sub>12</sub>" : "S<sub>A</sub>";
+  const char* b = named_as_synthesis ? "S<sub>13</sub>" : "S<sub>B</sub>";
+  f.lines.push_back(through(c.foot_a, c.screw_a.axis.direction, reach, palette.screw_a, bold(reach), a));
+  f.lines.push_back(through(c.foot_b, c.screw_b.axis.direction, reach, palette.screw_b, bold(reach), b));
+  f.legend.push_back({std::string("screw ") + a, palette.screw_a});
+  f.legend.push_back({std::string("screw ") + b, palette.screw_b});
 }
 
 void add_principal_axes(Figure& f, const geom::TwoScrewCylindroid& c, double half,
                         const FigurePalette& palette, double radius) {
-  f.lines.push_back(through(c.centre(), c.max_axis_direction(), half, palette.axis_max, radius));
-  f.lines.push_back(through(c.centre(), c.min_axis_direction(), half, palette.axis_min, radius));
+  f.lines.push_back(through(c.centre(), c.max_axis_direction(), half, palette.axis_max, radius, kMaxAxis));
+  f.lines.push_back(through(c.centre(), c.min_axis_direction(), half, palette.axis_min, radius, kMinAxis));
+  f.legend.push_back({"principal axis, largest pitch", palette.axis_max});
+  f.legend.push_back({"principal axis, smallest pitch", palette.axis_min});
 }
 
 void add_surface(Figure& f, core::TriangleMesh surface, const FigurePalette& palette) {
-  if (!surface.empty()) f.parts.push_back({"cylindroid", std::move(surface), palette.surface});
+  if (surface.empty()) return;
+  f.parts.push_back({"cylindroid", std::move(surface), palette.surface});
+  f.legend.push_back({"cylindroid", palette.surface, Swatch::surface});
+}
+
+void add_nodal_legend(Figure& f, const FigurePalette& palette) {
+  f.legend.push_back({kNodal, palette.nodal_line});
+}
+
+// The link solids link-1 … link-4 in the legend, each its own colour.
+void add_link_legend(Figure& f) {
+  for (const core::Part& p : f.parts)
+    if (p.name.rfind("link", 0) == 0) {
+      std::string name = p.name;  // "link-1" → "link 1"
+      std::replace(name.begin(), name.end(), '-', ' ');
+      f.legend.push_back({name, p.color, Swatch::surface});
+    }
 }
 
 Figure seen_from_principal_frame(const std::string& name, const geom::TwoScrewCylindroid& c) {
@@ -102,7 +148,9 @@ Figure constraint_manifold_figure(const geom::BennettLinkage& linkage,
   Figure f = seen_from_principal_frame("perez-gracia-fig2.6", c);
   add_surface(f, std::move(surface), palette);
   f.lines = coupler_screw_axes(linkage, c, reach, generators, palette.generator, thin(reach));
+  f.legend.push_back({"coupler screw axes", palette.generator});
   f.lines.push_back(nodal_segment(c, reach, palette.nodal_line));
+  add_nodal_legend(f, palette);
   return f;
 }
 
@@ -110,8 +158,9 @@ Figure two_screw_cylindroid_figure(const geom::TwoScrewCylindroid& c, core::Tria
                                    double reach, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig3.1", c);
   add_surface(f, std::move(surface), palette);
-  add_screws(f, c, reach, palette);
+  add_screws(f, c, reach, palette, false);
   f.lines.push_back(nodal_segment(c, reach, palette.nodal_line, {c.foot_a, c.foot_b}));
+  add_nodal_legend(f, palette);
   return f;
 }
 
@@ -122,17 +171,21 @@ Figure principal_axes_figure(const geom::TwoScrewCylindroid& c, core::TriangleMe
   add_surface(f, std::move(surface), palette);
   add_principal_axes(f, c, 1.1 * reach, palette, bold(reach));
   f.lines.push_back(nodal_segment(c, reach, palette.nodal_line));
+  add_nodal_legend(f, palette);
   return f;
 }
 
 Figure tetrahedron_figure(const geom::BennettPose& pose, const geom::TwoScrewCylindroid& c,
                           core::TriangleMesh tetrahedron, double reach, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig4.5", c);
-  if (!tetrahedron.empty()) f.parts.push_back({"tetrahedron", std::move(tetrahedron), palette.tetrahedron});
-  add_joint_axes(f, pose, reach, palette);
+  if (!tetrahedron.empty()) {
+    f.parts.push_back({"tetrahedron", std::move(tetrahedron), palette.tetrahedron});
+    f.legend.push_back({"Bennett tetrahedron", palette.tetrahedron, Swatch::surface});
+  }
+  add_joint_axes(f, pose, reach, palette, true);
   add_link_lines(f, pose, reach, palette);
   for (int i = 0; i < 2; ++i)
-    f.lines.push_back({{pose.feet[i], pose.feet[i + 2]}, palette.link_line, thin(reach)});
+    f.lines.push_back({{pose.feet[i], pose.feet[i + 2]}, palette.link_line, thin(reach), {}});
   return f;
 }
 
@@ -143,7 +196,8 @@ Figure joint_axes_and_screws_figure(const geom::BennettPose& pose,
   add_joint_axes(f, pose, reach, palette);
   add_screws(f, c, reach, palette);
   add_principal_axes(f, c, 0.5 * reach, palette, thin(reach));
-  f.lines.push_back(through(c.centre(), c.nodal_direction(), 0.5 * reach, palette.nodal_line, thin(reach)));
+  f.lines.push_back(through(c.centre(), c.nodal_direction(), 0.5 * reach, palette.nodal_line, thin(reach), kNodal));
+  add_nodal_legend(f, palette);
   return f;
 }
 
@@ -152,7 +206,8 @@ Figure bennett_linkage_figure(const geom::BennettPose& pose, std::vector<core::P
                               const FigurePalette& palette) {
   Figure f = seen_from_principal_frame("perez-gracia-fig6.2", c);
   f.parts = std::move(links);
-  add_joint_axes(f, pose, reach, palette);
+  add_link_legend(f);
+  add_joint_axes(f, pose, reach, palette, true);
   add_link_lines(f, pose, reach, palette);
   return f;
 }
@@ -162,6 +217,7 @@ Figure linkage_cylindroid_figure(const geom::BennettPose& pose, const geom::TwoS
                                  double reach, const FigurePalette& palette) {
   Figure f = seen_from_principal_frame(links.empty() ? "perez-gracia-fig6.3" : "perez-gracia-fig6.5", c);
   f.parts = std::move(links);
+  add_link_legend(f);
   add_surface(f, std::move(surface), palette);
   add_joint_axes(f, pose, reach, palette);
   add_screws(f, c, reach, palette);

@@ -1,13 +1,17 @@
-# screwmesh_raytrace: the report-figure renderer (Embree 3 + oneTBB, PNG through libpng).
+# screwmesh_raytrace: the report-figure renderer (Embree 3 + oneTBB, PNG through libpng, text
+# and PDF / SVG pages through Cairo and Pango).
 # Public headers speak geom types only; Embree stays inside raytrace/*.cpp and the internal
 # headers beside them (which the benchmark includes to replay the renderer's rays).
 find_package(embree 3.13 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
+# Labels, legends and PDF / SVG pages: Cairo with Pango (pangocairo pulls cairo), Debian's.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo cairo-pdf cairo-svg)
 
 screwmesh_module(raytrace)
 target_link_libraries(screwmesh_raytrace PUBLIC screwmesh_geom
-  PRIVATE embree TBB::tbb PNG::PNG)
+  PRIVATE embree TBB::tbb PNG::PNG PkgConfig::PANGOCAIRO)
 # sqrt never sees a negative argument in the shading: without errno, GCC emits a bare sqrtss
 # instead of a compare and a call around every one.
 set_source_files_properties(integrator.cpp edges.cpp render.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

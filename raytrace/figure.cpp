@@ -3,8 +3,11 @@
 
 #include <cstdio>
 
-#include "screwmesh/raytrace/png.h"
+#include "annotate.h"
+#include "figure_page.h"
+#include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/vec.h"
+#include "screwmesh/raytrace/png.h"
 
 namespace screwmesh::raytrace {
 
@@ -23,7 +26,38 @@ Camera frame(const Figure& f, const std::vector<Vec3>& points) {
   return frame_camera(points, f.view, f.projection, f.options.width, f.options.height, f.margin);
 }
 
+// The picture and the layout of its labels, through the figure's camera.
+struct Rendered {
+  Image picture;
+  AnnotationLayout layout;
+};
+Rendered render_layers(const Figure& figure, RenderStats* stats) {
+  const Scene scene(figure.parts, figure.lines);
+  const Camera camera = figure.camera
+                            ? *figure.camera
+                            : frame_camera(scene.framing_points(), figure.view, figure.projection,
+                                           figure.options.width, figure.options.height,
+                                           figure.margin);
+  return {render(scene, camera, figure.options, stats), layout_annotations(figure, camera)};
+}
+
 }  // namespace
+
+const std::vector<std::string>& figure_format_names() {
+  static const std::vector<std::string> names = {"png", "pdf", "svg"};
+  return names;
+}
+
+FigureFormat figure_format(const std::string& name) {
+  if (name == "png") return FigureFormat::png;
+  if (name == "pdf") return FigureFormat::pdf;
+  if (name == "svg") return FigureFormat::svg;
+  throw core::InputError("format", "\"" + name + "\" is not one of png, pdf, svg");
+}
+
+std::string figure_extension(FigureFormat format) {
+  return "." + figure_format_names()[std::size_t(format)];
+}
 
 Camera frame_figure(const Figure& figure) { return frame(figure, framing_points(figure)); }
 
@@ -37,17 +71,16 @@ Camera frame_sequence(const std::vector<Figure>& frames) {
 }
 
 Image render_figure(const Figure& figure, RenderStats* stats) {
-  const Scene scene(figure.parts, figure.lines);
-  const Camera camera = figure.camera
-                            ? *figure.camera
-                            : frame_camera(scene.framing_points(), figure.view, figure.projection,
-                                           figure.options.width, figure.options.height,
-                                           figure.margin);
-  return render(scene, camera, figure.options, stats);
+  const Rendered r = render_layers(figure, stats);
+  return annotated(r.picture, r.layout);
 }
 
 void write_figure(const Figure& figure, const std::filesystem::path& path, RenderStats* stats) {
-  write_png(render_figure(figure, stats), path);
+  const Rendered r = render_layers(figure, stats);
+  if (figure.format == FigureFormat::png)
+    write_png(annotated(r.picture, r.layout), path);
+  else
+    write_page(r.picture, r.layout, figure.text.dpi, figure.format, path);
 }
 
 std::vector<std::filesystem::path> write_sequence(const std::vector<Figure>& frames,
@@ -59,8 +92,8 @@ std::vector<std::filesystem::path> write_sequence(const std::vector<Figure>& fra
     Figure frame = frames[i];
     if (!frame.camera) frame.camera = shared;
     char number[32];
-    std::snprintf(number, sizeof number, "-%04zu.png", i);
-    paths.push_back(dir / (stem + number));
+    std::snprintf(number, sizeof number, "-%04zu", i);
+    paths.push_back(dir / (stem + number + figure_extension(frame.format)));
     write_figure(frame, paths.back());
   }
   return paths;

@@ -13,6 +13,7 @@
 #include "screwmesh/figures/perez_gracia_figures.h"
 #include "screwmesh/raytrace/png.h"
 #include "simple_meshes.h"
+#include "tsai_roth_figure_data.h"
 
 namespace {
 
@@ -23,29 +24,15 @@ using geom::Vec3;
 
 constexpr double kDeg = M_PI / 180.0;
 
-struct TsaiRoth {
-  geom::RRSynthesis syn = geom::synthesize_rr(
-      geom::FiniteScrew::from_axis(geom::Line::from_point_direction(Vec3::Zero(), Vec3::UnitZ()), 40 * kDeg, 0.8),
-      geom::FiniteScrew::from_axis(
-          geom::Line::from_point_direction(Vec3(0, 1, 0), Vec3(0.5, 0, 0.8660254037844386)), 70 * kDeg, 0.6));
-  geom::BennettLinkage linkage = geom::BennettLinkage::from_dyads(
-      syn.dyads[0].world.fixed_axis, syn.dyads[0].world.moving_axis, syn.dyads[1].world.fixed_axis,
-      syn.dyads[1].world.moving_axis, 1e-7);
-  const geom::TwoScrewCylindroid& c = syn.cylindroid;
-  double reach = 1.2 * std::max(linkage.a, linkage.b);
-
-  // A grid of the canonical cylindroid z = A sin 2θ over t ∈ [−reach, reach].
-  core::TriangleMesh surface(int nt = 90, int nr = 20) const {
-    return test::grid_mesh(nt, nr, [&](int i, int j) {
-      const double th = M_PI * i / nt - 0.5 * M_PI, t = reach * (2.0 * j / nr - 1.0);
-      return c.principal_frame.apply_point(Vec3(t * std::cos(th), t * std::sin(th), c.amplitude * std::sin(2 * th)));
-    });
-  }
-};
+using test::TsaiRoth;
 
 geom::Line line_of(const Polyline& l) {
   return geom::Line::from_point_direction(l.points.front(), l.points.back() - l.points.front());
 }
+
+// The geometry's picture without labels or legend: these tests probe line pixels near the
+// lines' ends, where the labels go (their own tests: test_figure_labels.cpp).
+void unlabelled(Figure& f) { f.text.labels = f.text.legend = false; }
 
 RenderOptions small(int w, int h) {
   RenderOptions o;
@@ -134,6 +121,7 @@ TEST(PerezGraciaFigures, PrincipalAxesAtRightAnglesShowInTheirColours) {
 
   const int w = 480, h = 360;
   f.options = small(w, h);
+  unlabelled(f);
   const Camera cam = frame_figure(f);
   const Image img = render_figure(f);
   for (auto [x, y] : {std::pair{0, 0}, {w - 1, 0}, {0, h - 1}, {w - 1, h - 1}})
@@ -220,6 +208,7 @@ TEST(PerezGraciaFigures, LinkageSequenceMovesTheCouplerUnderOneCamera) {
   for (int k = 0; k < 3; ++k) {
     Figure f = bennett_linkage_figure(t.linkage.at(t.linkage.reference_angle + 2 * M_PI * k / 3), {}, t.c, t.reach);
     f.options = small(w, h);
+    unlabelled(f);
     frames.push_back(f);
   }
   const auto dir = std::filesystem::temp_directory_path() / ("screwmesh-pg-seq-" + std::to_string(::getpid()));

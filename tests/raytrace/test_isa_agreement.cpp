@@ -38,8 +38,8 @@ Scene test_scene(const Device& device) {
          const double th = M_PI * j / 40, s = -1.2 + 2.4 * i / 20;
          return Vec3(s * std::cos(th), -1.8 + s * std::sin(th), 1.6 + 0.5 * std::sin(2 * th));
        }), Vec3(0.9, 0.6, 0.2)}};
-  std::vector<Polyline> lines = {{{Vec3(0, 0, 0), Vec3(0, 0, 3)}, Vec3(0.1, 0.1, 0.1), 0},
-                                 {{Vec3(-3, 2, 0.5), Vec3(0, 2, 2.5), Vec3(3, 2, 0.5)}, Vec3(0.7, 0.1, 0.1), 0}};
+  std::vector<Polyline> lines = {{{Vec3(0, 0, 0), Vec3(0, 0, 3)}, Vec3(0.1, 0.1, 0.1), 0, {}},
+                                 {{Vec3(-3, 2, 0.5), Vec3(0, 2, 2.5), Vec3(3, 2, 0.5)}, Vec3(0.7, 0.1, 0.1), 0, {}}};
   return Scene(parts, lines, 35.0, device);
 }
 

@@ -196,7 +196,7 @@ TEST(Render, SilhouetteOutlinesTheSphere) {
 }
 
 TEST(Render, LinesAreDrawnAsTubes) {
-  Polyline axis{{Vec3(-1, 0, 0), Vec3(0, 0, 0.2), Vec3(1, 0, 0)}, Vec3(0.1, 0.2, 0.9), 0.05};
+  Polyline axis{{Vec3(-1, 0, 0), Vec3(0, 0, 0.2), Vec3(1, 0, 0)}, Vec3(0.1, 0.2, 0.9), 0.05, {}};
   const Scene scene({}, {axis});
   EXPECT_EQ(scene.segment_count(), 2u);
   const Camera cam = frame_camera(scene.framing_points(), View::front(), Projection::orthographic,
@@ -229,7 +229,7 @@ TEST(Render, BadInputNamesTheField) {
     EXPECT_EQ(e.field_path, "parts[0].mesh.triangles[3]");
   }
   try {
-    Scene s({}, {Polyline{{Vec3::Zero()}}});
+    Scene s({}, {Polyline{{Vec3::Zero()}, Vec3(0.1, 0.1, 0.1), 0, {}}});
     FAIL();
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, "lines[0].points");

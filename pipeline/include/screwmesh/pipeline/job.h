@@ -12,18 +12,21 @@
 #include "screwmesh/export/mesh_format.h"
 #include "screwmesh/pipeline/build_model.h"
 #include "screwmesh/raytrace/camera.h"
+#include "screwmesh/raytrace/figure.h"
 
 namespace screwmesh::pipeline {
 
 // One figure to render (docs/spec.md "figures").
 struct FigureRequest {
-  std::string name;                 // output file stem, figures/NAME.png
+  std::string name;                 // output file stem, figures/NAME.png (.pdf, .svg)
   std::string preset;               // what to draw: a scene or motion of the model, or "parts"
   std::optional<raytrace::View> view;  // unset: the preset's own view
   int width = 1920, height = 1080;  // pixels
   int samples = 4;                  // samples per pixel
   bool transparent = false;         // RGBA with alpha 0 where nothing is
   int frames = 0;                   // > 0: an image sequence of the preset's motion, NAME-0000.png …
+  raytrace::FigureFormat format = raytrace::FigureFormat::png;  // the file: NAME.png, .pdf or .svg
+  raytrace::FigureText text;        // labels, legend, font size, dpi
 };
 
 struct Job {

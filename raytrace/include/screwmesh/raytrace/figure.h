@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "screwmesh/raytrace/annotation.h"
 #include "screwmesh/raytrace/camera.h"
 #include "screwmesh/raytrace/image.h"
 #include "screwmesh/raytrace/render.h"
@@ -14,6 +15,16 @@
 #include "screwmesh/core/part.h"
 
 namespace screwmesh::raytrace {
+
+// The file a figure is written as: a PNG, or a page (PDF, SVG) of width / dpi by height / dpi
+// inches holding the rendered picture as an image and the labels and legend as vectors on top.
+enum class FigureFormat { png, pdf, svg };
+// "png", "pdf", "svg", in that order; the file extension of each is "." + its name.
+const std::vector<std::string>& figure_format_names();
+// The format named `name`; InputError("format") for any other name.
+FigureFormat figure_format(const std::string& name);
+// ".png", ".pdf" or ".svg".
+std::string figure_extension(FigureFormat format);
 
 struct Figure {
   std::string name;                    // what the figure shows, e.g. "ramahi-tokad-fig2"
@@ -24,6 +35,10 @@ struct Figure {
   double margin = 0.05;                // blank border, fraction of the image size a side
   std::optional<Camera> camera;        // overrides the automatic framing
   RenderOptions options;               // size, samples, background, light, lines …
+  std::vector<Mark> marks;             // named points, labelled (lines are labelled by their own label)
+  std::vector<LegendEntry> legend;     // colours to names, in order
+  FigureText text;                     // labels and legend on or off, font, size, dpi
+  FigureFormat format = FigureFormat::png;
 };
 
 // The camera that frames the figure's geometry from its view.
@@ -32,9 +47,9 @@ Camera frame_figure(const Figure& figure);
 // first frame's view, projection, margin and size.
 Camera frame_sequence(const std::vector<Figure>& frames);
 
-// The figure's image.
+// The figure's image as its PNG holds it: the render with the labels and legend drawn on it.
 Image render_figure(const Figure& figure, RenderStats* stats = nullptr);
-// Renders the figure and writes it as PNG (atomically) to path.
+// Renders the figure and writes it (atomically) to path in figure.format.
 void write_figure(const Figure& figure, const std::filesystem::path& path,
                   RenderStats* stats = nullptr);
 

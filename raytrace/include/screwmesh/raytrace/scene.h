@@ -4,6 +4,7 @@
 // drawn as round tubes — built once into Embree's acceleration structure.
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "screwmesh/core/part.h"
@@ -19,6 +20,7 @@ struct Polyline {
   std::vector<Vec3> points;                 // at least 2, world units
   Vec3 color = Vec3(0.12, 0.12, 0.12);      // linear RGB in [0, 1]
   double radius = 0;                        // world units; 0: automatic, see Scene
+  std::string label;                        // the line's name in the figure (Pango markup); empty: none
 };
 
 // An axis-aligned box; empty when lo > hi.

@@ -5,6 +5,8 @@
 #include <cairo-svg.h>
 
 #include <fstream>
+#include <map>
+#include <regex>
 #include <string>
 
 #include "annotate.h"
@@ -17,6 +19,29 @@ namespace {
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
+}
+
+// Cairo names an SVG's surfaces, images, patterns, clips and masks by a counter global to the
+// process ("surface157"), so the same page would differ with what was drawn before it: the
+// names renumbered from 1 in the order they first appear. They stand after `"` or `#` only
+// (base64 image data holds neither).
+std::string renumbered_ids(const std::string& svg) {
+  static const std::regex id("([\"#])(surface|image|pattern|clip|mask|source)([0-9]+)");
+  std::map<std::string, int> number;  // "image161" → 1
+  std::map<std::string, int> count;   // "image" → names of that kind so far
+  std::string out;
+  auto last = svg.cbegin();
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), id); it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    out.append(last, m[0].first);
+    const std::string key = m[2].str() + m[3].str();
+    const auto [at, fresh] = number.emplace(key, 0);
+    if (fresh) at->second = ++count[m[2].str()];
+    out += m[1].str() + m[2].str() + std::to_string(at->second);
+    last = m[0].second;
+  }
+  out.append(last, svg.cend());
+  return out;
 }
 
 }  // namespace
@@ -51,6 +76,7 @@ void write_page(const Image& picture, const AnnotationLayout& layout, double dpi
   cairo_surface_destroy(page);
   if (status != CAIRO_STATUS_SUCCESS)
     throw core::OutputError(path.string() + ": cannot draw the page: " + cairo_status_to_string(status));
+  if (format == FigureFormat::svg) bytes = renumbered_ids(bytes);
   core::AtomicOutput out;
   {
     std::ofstream file(out.temporary_for(path), std::ios::binary);

@@ -68,7 +68,7 @@
     }
     const centre = box.getCenter(new T.Vector3());
     const radius = Math.max(box.getSize(new T.Vector3()).length() / 2, 1e-6);
-    const distance = radius / Math.sin((camera.fov * Math.PI) / 360) * 0.75;
+    const distance = radius / Math.sin((camera.fov * Math.PI) / 360) * 0.62;
     camera.position.copy(centre).add(new T.Vector3(1.0, 0.7, 1.3).normalize().multiplyScalar(distance));
     camera.near = distance / 100;
     camera.far = distance * 10;

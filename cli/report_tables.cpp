@@ -80,8 +80,7 @@ std::string ReportTables::unit_of(const std::string& ptr) const {
     return std::any_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; });
   };
   if (key.ends_with("_deg")) return "°";
-  if (key.ends_with("_mm")) return "mm";
-  if (is({"direction", "samples", "full_turn", "certified", "kind"})) return "";
+  if (key.ends_with("_mm") || ptr.find("_mm/") != std::string::npos) return "mm";
   if (is({"pitch", "pitch_max", "pitch_min"})) {
     // Parkin pitches (translation / 2 tan(θ/2)) are lengths; instantaneous ones length per radian.
     const bool parkin = ptr.starts_with("/synthesis/principal_frame") || report_.contains(Ptr("/cylindroid/basis"));
@@ -89,7 +88,10 @@ std::string ReportTables::unit_of(const std::string& ptr) const {
   }
   if (is({"sin_rho_over_r", "sin_xi_over_p"})) return "1/u";
   if (is({"transform", "principal_frame", "sticher_frame"})) return "last column u";
-  return "u";  // points, moments, translations, lengths, Parkin pitches
+  if (is({"point", "moment", "translation", "parkin_pitch", "a", "b", "c", "r", "p", "d", "h", "z0", "scale", "ends",
+          "ends_y", "feet", "y_mid", "y1", "y2", "nodal_y", "max_residual"}))
+    return "u";
+  return "";  // directions, counts, flags, names, and what this table does not know
 }
 
 std::string ReportTables::key_values(const std::string& id, const std::string& caption, const std::string& prefix,
@@ -180,8 +182,13 @@ std::string ReportTables::cylindroid_tables() {
 std::string ReportTables::assembly_tables() {
   const std::string a = "/assembly";
   std::string out = key_values("assembly", "The assembly's motion (input angle from the build pose, position 1)", a,
-                               {{"full_turn", "turns fully"}, {"certified", "certified between samples"},
+                               {{"full_turn", "turns fully"}, {"why_not_full_turn", "why not a full turn"},
+                                {"certified", "certified between samples"},
                                 {"min_clearance_mm", "least clearance between two links"},
+                                {"min_clearance_at/input_angle_deg", "… at the input angle"},
+                                {"min_clearance_at/links", "… between the links"},
+                                {"joint_clearance_mm/radial", "joint clearance, radial"},
+                                {"joint_clearance_mm/axial", "joint clearance, axial"},
                                 {"input_angle_deg", "input angle of the assembly's files"}, {"samples", "angles tried"}});
   if (!report_.contains(Ptr(a + "/min_clearance_mm")))
     out += "<p class=\"note\">This report.json holds no clearance (<code>min_clearance_mm</code>).</p>\n";

@@ -5,14 +5,14 @@
 // second apart, and the slider sets the angle and pauses it there (a cylindroid task stands
 // still); every cell that names a pointer into report.json or manifest.json holds exactly that
 // value, every value of report.json is shown, and every figure is shown at its size.
-// Usage: node report_browser.js SCREWMESH_EXE SOURCE_DIR
+// Usage: node report_browser.js SCREWMESH_EXE SOURCE_DIR [SAMPLE.json...] (default: every run sample)
 'use strict';
 const { execFileSync } = require('child_process');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
 
-const [exe, source] = process.argv.slice(2);
+const [exe, source, ...only] = process.argv.slice(2);
 let chromium;
 try {
   ({ chromium } = require(path.join(source, '.node', 'node_modules', 'playwright-core')));
@@ -150,11 +150,19 @@ async function checkReport(browser, decoder, dir) {
   check(missing.length === 0, name + ': every value of report.json is shown (missing: ' + missing.slice(0, 5).join(', ') + ')');
   const triangles = await page.locator('[data-manifest$="/triangles"]').count();
   check(triangles === manifest.outputs.length, name + ': every mesh file is listed (' + triangles + ' of ' + manifest.outputs.length + ')');
-  const figures = await page.evaluate(() => Array.from(document.querySelectorAll('#figures img'))
-    .map((i) => ({ src: i.getAttribute('src'), w: i.naturalWidth, h: i.naturalHeight })));
-  const pngs = manifest.figures.filter((f) => f.path.endsWith('.png'));
-  check(figures.length === pngs.length && pngs.every((f, i) => figures[i].w === f.width && figures[i].h === f.height),
-    name + ': every figure is shown at its size (' + JSON.stringify(figures.slice(0, 3)) + ')');
+  // Every figure: a PNG shown at its size, an SVG shown, a PDF linked.
+  const shownFigures = await page.evaluate(() => ({
+    images: Object.fromEntries(Array.from(document.querySelectorAll('#figures img'))
+      .map((i) => [decodeURIComponent(i.getAttribute('src')), [i.naturalWidth, i.naturalHeight]])),
+    links: Array.from(document.querySelectorAll('#figures a')).map((a) => decodeURIComponent(a.getAttribute('href'))),
+  }));
+  const badFigures = manifest.figures.filter((f) => {
+    const src = f.path, img = shownFigures.images[src];
+    if (f.path.endsWith('.png')) return !img || img[0] !== f.width || img[1] !== f.height;
+    if (f.path.endsWith('.svg')) return !img || img[0] === 0;
+    return !shownFigures.links.includes(src);
+  });
+  check(badFigures.length === 0, name + ': every figure is shown (not: ' + badFigures.map((f) => f.path).join(', ') + ')');
   check(errors.length === 0, name + ': no console error nor failed load (' + errors.slice(0, 5).join('; ') + ')');
   await page.close();
   console.log('  ' + name + ': ' + ((Date.now() - t0) / 1000).toFixed(1) + ' s in the browser');
@@ -163,7 +171,7 @@ async function checkReport(browser, decoder, dir) {
 (async () => {
   const work = fs.mkdtempSync(path.join(os.tmpdir(), 'screwmesh-report-'));
   try {
-    const samples = [path.join(source, 'samples', 'default.json')].concat(
+    const samples = only.length ? only.map((s) => path.resolve(s)) : [path.join(source, 'samples', 'default.json')].concat(
       fs.readdirSync(path.join(source, 'samples')).filter((f) => f.startsWith('run_')).sort()
         .map((f) => path.join(source, 'samples', f)));
     // One batch: each sample into a folder of its own (cli/batch_folders.h), both cores.

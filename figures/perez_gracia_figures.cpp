@@ -40,6 +40,9 @@ constexpr const char* kMaxAxis = "p<sub>max</sub> axis";
 constexpr const char* kMinAxis = "p<sub>min</sub> axis";
 constexpr const char* kNodal = "nodal line";
 
+// The opacity of a cylindroid drawn over what it would hide: its shape still reads.
+constexpr double kSeeThrough = 0.45;
+
 // The nodal line over the surface's ends z0 ± A (eq. 3.16) and any extra points on it, a little
 // beyond, so that it reads as a line even when A is small.
 Polyline nodal_segment(const geom::TwoScrewCylindroid& c, double reach, const Vec3& color,
@@ -159,6 +162,7 @@ Figure two_screw_cylindroid_figure(const geom::TwoScrewCylindroid& c, core::Tria
   Figure f = seen_from_principal_frame("perez-gracia-fig3.1", c);
   add_surface(f, std::move(surface), palette);
   add_screws(f, c, reach, palette, false);
+  f.opacity["cylindroid"] = kSeeThrough;  // S_A and S_B run through the surface: seen through it
   f.lines.push_back(nodal_segment(c, reach, palette.nodal_line, {c.foot_a, c.foot_b}));
   add_nodal_legend(f, palette);
   return f;
@@ -218,6 +222,8 @@ Figure linkage_cylindroid_figure(const geom::BennettPose& pose, const geom::TwoS
   Figure f = seen_from_principal_frame(links.empty() ? "perez-gracia-fig6.3" : "perez-gracia-fig6.5", c);
   f.parts = std::move(links);
   add_link_legend(f);
+  // With the mechanism in it (6.5) the surface is see-through: it would hide most of the links.
+  if (!f.parts.empty()) f.opacity["cylindroid"] = kSeeThrough;
   add_surface(f, std::move(surface), palette);
   add_joint_axes(f, pose, reach, palette);
   add_screws(f, c, reach, palette);

@@ -31,8 +31,21 @@ struct Rendered {
   Image picture;
   AnnotationLayout layout;
 };
+// Each part's opacity from the figure's table; InputError("opacity.NAME") outside (0, 1].
+std::vector<double> part_opacity(const Figure& f) {
+  if (f.opacity.empty()) return {};
+  std::vector<double> out;
+  for (const core::Part& p : f.parts) {
+    const auto it = f.opacity.find(p.name);
+    out.push_back(it == f.opacity.end() ? 1.0 : it->second);
+  }
+  for (const auto& [name, value] : f.opacity)
+    if (!(value > 0 && value <= 1)) throw core::InputError("opacity." + name, "must be in (0, 1]");
+  return out;
+}
+
 Rendered render_layers(const Figure& figure, RenderStats* stats) {
-  const Scene scene(figure.parts, figure.lines);
+  const Scene scene(figure.parts, figure.lines, 35.0, Device::process(), part_opacity(figure));
   const Camera camera = figure.camera
                             ? *figure.camera
                             : frame_camera(scene.framing_points(), figure.view, figure.projection,

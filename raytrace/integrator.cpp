@@ -83,6 +83,8 @@ Vec3f Integrator::surface_at(const RTCRayHitNt<W>& rh, int i, Vec3f dir, Surface
                                       dir, rh.ray.tfar[i]);
   Vec3f ng = hit.ng;
   if (dot(ng, dir) > 0) ng = -ng;  // two-sided: open surfaces are seen from both sides
+  s.opacity[i] = o.opacity;
+  s.beyond[i] = hit.p + epsilon_ * dir;
   if (o.is_tubes) {
     const std::uint32_t segment = o.triangle_segment[prim];
     const float* c = &o.line_colors[3 * o.segment_line[segment]];
@@ -123,6 +125,7 @@ void Integrator::surface(const IntersectPacket<W>& camera, const PixelSampler* s
   const RTCRayHitNt<W>& rh = camera.rayhit;
   for (int i = 0; i < W; ++i) {
     s.hit[i] = camera.valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    s.opacity[i] = 1.0f;
     if (!s.hit[i]) continue;
     const Vec3f dir{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
     const Vec3f ng = surface_at<W>(rh, i, dir, s);
@@ -165,7 +168,44 @@ void Integrator::ambient(Tracer<W>& tracer, const SurfaceLanes<W>& s, const Pixe
 template <int W>
 void Integrator::shade(Tracer<W>& tracer, const IntersectPacket<W>& camera,
                        const PixelSampler* samplers, std::uint32_t index, float (*rgba)[4]) const {
-  SurfaceLanes<W> s;
+  // What a lane still sees through the layers so far; lanes stop at an opaque hit or a miss.
+  float through[W];
+  for (int i = 0; i < W; ++i) {
+    through[i] = 1.0f;
+    for (int c = 0; c < 4; ++c) rgba[i][c] = 0.0f;
+  }
+  IntersectPacket<W> next;
+  const IntersectPacket<W>* layer = &camera;
+  for (int depth = 0;; ++depth) {
+    SurfaceLanes<W> s;
+    float color[W][4];
+    shade_layer<W>(tracer, *layer, samplers, index, s, color);
+    bool more = false;
+    bool goes_on[W];
+    for (int i = 0; i < W; ++i) {
+      goes_on[i] = false;
+      if (!layer->valid[i]) continue;
+      const float opacity = depth + 1 < kMaxLayers ? s.opacity[i] : 1.0f;
+      for (int c = 0; c < 4; ++c) rgba[i][c] += through[i] * opacity * color[i][c];
+      through[i] *= 1.0f - opacity;
+      goes_on[i] = through[i] > 0.0f;
+      more = more || goes_on[i];
+    }
+    if (!more) return;
+    const RTCRayHitNt<W>& rh = layer->rayhit;
+    float dir[W][3];
+    for (int i = 0; i < W; ++i) dir[i][0] = rh.ray.dir_x[i], dir[i][1] = rh.ray.dir_y[i], dir[i][2] = rh.ray.dir_z[i];
+    for (int i = 0; i < W; ++i)
+      set_lane<W>(next, i, goes_on[i], s.beyond[i].x, s.beyond[i].y, s.beyond[i].z, dir[i][0], dir[i][1], dir[i][2]);
+    tracer.intersect(next, false, tracer.counts.camera);
+    layer = &next;
+  }
+}
+
+template <int W>
+void Integrator::shade_layer(Tracer<W>& tracer, const IntersectPacket<W>& camera,
+                             const PixelSampler* samplers, std::uint32_t index, SurfaceLanes<W>& s,
+                             float (*rgba)[4]) const {
   OccludedPacket<W> shadow;
   clear(shadow);
   surface(camera, samplers, index, s, shadow);

@@ -77,6 +77,8 @@ struct SurfaceLanes {
   Vec3f albedo[W];
   float key[W];       // cosine toward the sampled key-light direction, 0 when facing away
   float specular[W];  // Blinn-Phong lobe toward that direction
+  float opacity[W];   // of the surface hit (1 for tubes, opaque parts and misses)
+  Vec3f beyond[W];    // just past the hit along the ray: where a ray through a see-through surface goes on
 };
 
 class Integrator {
@@ -84,10 +86,15 @@ class Integrator {
   Integrator(const Scene::Impl& scene, const Camera& camera, const RenderOptions& options);
 
   // Shades the camera packet (already traced) with the lanes' samplers at sample `index`;
-  // writes linear, premultiplied RGBA per lane (zero for invalid lanes).
+  // writes linear, premultiplied RGBA per lane (zero for invalid lanes). A lane that hits a
+  // see-through surface goes on behind it, up to kMaxLayers surfaces deep: each layer's colour
+  // composited front to back over what lies behind (over the background where nothing does).
   template <int W>
   void shade(Tracer<W>& tracer, const IntersectPacket<W>& camera, const PixelSampler* samplers,
              std::uint32_t index, float (*rgba)[4]) const;
+
+  // The most surfaces a camera ray is shaded through; the last is taken as opaque.
+  static constexpr int kMaxLayers = 8;
 
   // The dimensions of the sampler this integrator uses: 0 the film position, 1 the light,
   // 2 the occlusion rays.
@@ -109,6 +116,11 @@ class Integrator {
   template <int W>
   void key_light(Sample2 ls, Vec3f dir, Vec3f ng, int i, SurfaceLanes<W>& s,
                  OccludedPacket<W>& shadow) const;
+  // One layer: the surfaces the valid lanes of `camera` hit (or the background), shaded, into
+  // rgba; their opacity and where a ray through them goes on in s.
+  template <int W>
+  void shade_layer(Tracer<W>& tracer, const IntersectPacket<W>& camera, const PixelSampler* samplers,
+                   std::uint32_t index, SurfaceLanes<W>& s, float (*rgba)[4]) const;
   // The unoccluded fraction of the sky over each hit lane (1 without occlusion rays).
   template <int W>
   void ambient(Tracer<W>& tracer, const SurfaceLanes<W>& s, const PixelSampler* samplers,

@@ -117,6 +117,12 @@ std::vector<float> triangle_planes(const std::vector<float>& positions, const st
   return planes;
 }
 
+// Occlusion rays (shadows, ambient occlusion) pass through a see-through part: its hits are
+// refused, so the traversal goes on to whatever lies beyond.
+void pass_through(const RTCFilterFunctionNArguments* args) {
+  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+}
+
 // The object's triangles (its own positions and indices) as Embree geometry geomID = its index.
 void attach(Scene::Impl& s, SceneObject o) {
   o.planes = triangle_planes(o.positions, o.indices);
@@ -127,13 +133,14 @@ void attach(Scene::Impl& s, SceneObject o) {
   auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
       g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), o.indices.size() / 3));
   std::copy(o.indices.begin(), o.indices.end(), idx);
+  if (o.opacity < 1.0f) rtcSetGeometryOccludedFilterFunction(g, pass_through);
   rtcCommitGeometry(g);
   rtcAttachGeometryByID(s.scene, g, unsigned(s.objects.size()));
   rtcReleaseGeometry(g);
   s.objects.push_back(std::move(o));
 }
 
-void add_part(Scene::Impl& s, const core::Part& part, double smooth_angle_deg) {
+void add_part(Scene::Impl& s, const core::Part& part, double smooth_angle_deg, float opacity) {
   const auto& m = part.mesh;
   SceneObject o;
   for (const Vec3& p : m.vertices)
@@ -141,6 +148,7 @@ void add_part(Scene::Impl& s, const core::Part& part, double smooth_angle_deg) {
   for (const auto& t : m.triangles) o.indices.insert(o.indices.end(), t.begin(), t.end());
   for (int j = 0; j < 3; ++j) o.color[j] = float(part.color[j]);
   o.corner_normals = corner_normals(m, smooth_angle_deg);
+  o.opacity = opacity;
   attach(s, std::move(o));
   s.triangles += m.triangles.size();
 }
@@ -176,9 +184,13 @@ void add_tubes(Scene::Impl& s, const std::vector<Polyline>& lines, double auto_r
 }  // namespace
 
 Scene::Scene(std::vector<core::Part> parts, std::vector<Polyline> lines, double smooth_angle_deg,
-             const Device& device)
+             const Device& device, const std::vector<double>& opacity)
     : impl_(std::make_unique<Impl>(device)) {
   for (std::size_t i = 0; i < parts.size(); ++i) validate_part(parts[i], i);
+  if (!opacity.empty() && opacity.size() != parts.size())
+    throw core::InputError("opacity", "needs one value a part (" + std::to_string(parts.size()) + ")");
+  for (std::size_t i = 0; i < opacity.size(); ++i)
+    if (!(opacity[i] > 0 && opacity[i] <= 1)) throw core::InputError(core::element("opacity", i), "must be in (0, 1]");
   for (std::size_t i = 0; i < lines.size(); ++i) validate_line(lines[i], i);
   Impl& s = *impl_;
   for (const auto& p : parts)
@@ -193,9 +205,10 @@ Scene::Scene(std::vector<core::Part> parts, std::vector<Polyline> lines, double 
   // Watertight triangle tests: a corner ray through a shared edge must not slip between the two
   // triangles, which would print a speck of silhouette line in the middle of a smooth surface.
   rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
-  for (const auto& p : parts) {
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const core::Part& p = parts[i];
     if (p.mesh.empty()) continue;
-    add_part(s, p, smooth_angle_deg);
+    add_part(s, p, smooth_angle_deg, opacity.empty() ? 1.0f : float(opacity[i]));
     s.framing.insert(s.framing.end(), p.mesh.vertices.begin(), p.mesh.vertices.end());
   }
   if (!lines.empty()) add_tubes(s, lines, auto_radius);

@@ -31,6 +31,10 @@ struct SceneObject {
   // of the barycentrics (u = ∇u · (p − a), v = ∇v · (p − a) on its plane).
   std::vector<float> planes;
   float color[3] = {0.7f, 0.7f, 0.7f};        // parts
+  // Parts: the fraction of light the surface stops. Below 1 the camera sees through it (the
+  // integrator shades each layer a camera ray crosses, front to back) and it casts no shadow
+  // and no occlusion (an occlusion filter function lets those rays through it).
+  float opacity = 1.0f;
   std::vector<float> corner_normals;          // parts: 9 floats a triangle, unit, outward
   // Tubes: each triangle approximates a segment (a cylinder about two points, or a ball about
   // one, whose two ends are then equal) of a polyline.

@@ -3,6 +3,7 @@
 // or a PNG file out. The camera frames the geometry automatically unless one is given (an image
 // sequence shares one camera framed on all its frames, see frame_sequence).
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,8 @@ std::string figure_extension(FigureFormat format);
 struct Figure {
   std::string name;                    // what the figure shows, e.g. "ramahi-tokad-fig2"
   std::vector<core::Part> parts;
+  // See-through parts: part name → opacity in (0, 1] (Scene); parts not named are opaque.
+  std::map<std::string, double> opacity;
   std::vector<Polyline> lines;
   View view = View::isometric();
   Projection projection = Projection::perspective;

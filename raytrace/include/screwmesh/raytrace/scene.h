@@ -41,8 +41,12 @@ class Scene {
   // Throws InputError("parts[i]…" / "lines[i]…") for non-finite coordinates, out-of-range
   // indices, lines with fewer than 2 points or a negative radius, colours outside [0, 1].
   // The scene is built on `device`, whose instruction set traces it.
+  // opacity: per part (empty: every part opaque), in (0, 1]; a part below 1 is see-through:
+  // what lies behind it shows, and it casts neither shadow nor occlusion.
+  // InputError("opacity[i]") outside (0, 1], InputError("opacity") for a count other than the parts'.
   explicit Scene(std::vector<core::Part> parts, std::vector<Polyline> lines = {},
-                 double smooth_angle_deg = 35.0, const Device& device = Device::process());
+                 double smooth_angle_deg = 35.0, const Device& device = Device::process(),
+                 const std::vector<double>& opacity = {});
   ~Scene();
   Scene(Scene&&) noexcept;
   Scene& operator=(Scene&&) noexcept;

@@ -1,8 +1,10 @@
 #include "screwmesh/pipeline/build_model.h"
 
+#include <algorithm>
 #include <type_traits>
 
 #include "model_stages.h"
+#include "print_model.h"
 #include "task_errors.h"
 
 namespace screwmesh::pipeline {
@@ -20,14 +22,24 @@ geom::RRSynthesis synthesis_of(const RelativeScrewsTask& t) {
 }  // namespace
 
 Model build_model(const Task& task, const ModelOptions& options) {
+  // The task's stage makes the task's solids; the print stage makes the print solids after it,
+  // from the links' motion (so the links are made whenever the print is asked for).
+  ModelOptions stage = options;
+  std::erase_if(stage.solids, [](const std::string& s) { return is_print_solid(s); });
+  stage.links_shown = options.links_shown || std::count(options.solids.begin(), options.solids.end(), "print") > 0;
   Model m = std::visit(
       [&](const auto& t) {
         using T = std::decay_t<decltype(t)>;
-        if constexpr (std::is_same_v<T, LineDisplacementTask>) return line_displacement_model(t, options);
-        else if constexpr (std::is_same_v<T, ScrewsTask>) return screws_model(t, options);
-        else return synthesis_model(synthesis_of(t), options);
+        if constexpr (std::is_same_v<T, LineDisplacementTask>) return line_displacement_model(t, stage);
+        else if constexpr (std::is_same_v<T, ScrewsTask>) return screws_model(t, stage);
+        else return synthesis_model(synthesis_of(t), stage);
       },
       task);
+  // Every part of the task on a printable face; the print solids come placed; then all of them
+  // side by side on the bed. The assembly stays in the world frame.
+  lay_parts_flat(m.parts);
+  add_print_parts(m, task, options);
+  arrange_on_bed(m.parts);
   m.report.task_kind = std::string(kind_of(task).name);
   m.report.description = options.description;
   return m;

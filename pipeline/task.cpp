@@ -4,20 +4,21 @@ namespace screwmesh::pipeline {
 
 const std::vector<TaskKind>& task_kinds() {
   static const std::vector<std::string_view> kSynthesis = {"cylindroid", "tetrahedron", "tetrahedron-frame", "links",
-                                                           "assembly"};
-  static const std::vector<std::string_view> kCylindroid = {"cylindroid", "cylindroid-strings"};
+                                                           "assembly",   "print",       "clearance-coupon"};
+  static const std::vector<std::string_view> kCylindroid = {"cylindroid", "cylindroid-strings", "clearance-coupon"};
   static const std::vector<TaskKind> kinds = {
       {"positions", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly"}},
       {"relative_screws", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly"}},
-      {"line_displacement", kCylindroid, kCylindroid},
-      {"screws", kCylindroid, kCylindroid},
+      {"line_displacement", kCylindroid, {"cylindroid", "cylindroid-strings"}},
+      {"screws", kCylindroid, {"cylindroid", "cylindroid-strings"}},
   };
   return kinds;
 }
 
 const std::vector<std::string_view>& solid_names() {
   static const std::vector<std::string_view> names = {"cylindroid", "cylindroid-strings", "tetrahedron",
-                                                      "tetrahedron-frame", "links", "assembly"};
+                                                      "tetrahedron-frame", "links", "assembly", "print",
+                                                      "clearance-coupon"};
   return names;
 }
 

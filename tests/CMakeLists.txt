@@ -39,6 +39,11 @@ if(TARGET raytrace_tests AND TARGET figures_tests)
     set_tests_properties(isa.${isa} PROPERTIES SKIP_RETURN_CODE 77 LABELS isa TIMEOUT 1200)
   endforeach()
 endif()
+# The print parts through PrusaSlicer and admesh (issue 15); skipped without the slicer, but not
+# on CI, where scripts/setup installs it.
+add_test(NAME slice_print COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slice_print.sh $<TARGET_FILE:screwmesh>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(slice_print PROPERTIES SKIP_RETURN_CODE 77 LABELS slicer TIMEOUT 600)
 if(SCREWMESH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()

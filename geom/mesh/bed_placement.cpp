@@ -27,30 +27,70 @@ double size_of(const core::TriangleMesh& mesh) {
 
 }  // namespace
 
+namespace {
+
+bool lexicographic_less(const Vec3& a, const Vec3& b) {
+  return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
+// The plane through a hull face from its corners alone (not from how the hull triangulated it,
+// which varies from call to call): sorted corners, the normal of the best-spread triple of them
+// picked in that order, turned along `outward`; the area of the convex polygon they bound.
+HullPlane canonical_plane(std::vector<Vec3> corners, const Vec3& outward) {
+  std::sort(corners.begin(), corners.end(), lexicographic_less);
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  const Vec3 p0 = corners.front();
+  Vec3 p1 = p0, p2 = p0;
+  for (const Vec3& p : corners)
+    if ((p - p0).squaredNorm() > (p1 - p0).squaredNorm()) p1 = p;
+  const Vec3 e = (p1 - p0).normalized();
+  for (const Vec3& p : corners)
+    if ((p - p0).cross(e).squaredNorm() > (p2 - p0).cross(e).squaredNorm()) p2 = p;
+  Vec3 n = (p1 - p0).cross(p2 - p0).normalized();
+  if (n.dot(outward) < 0) n = -n;
+  HullPlane plane{n, n.dot(p0), 0.0};
+  // The polygon's area: its corners in order of angle about their centroid, in the plane.
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : corners) centre += p;
+  centre /= double(corners.size());
+  const Vec3 u = e, v = n.cross(e);
+  std::vector<std::pair<double, Vec3>> ring;
+  for (const Vec3& p : corners) ring.push_back({std::atan2((p - centre).dot(v), (p - centre).dot(u)), p});
+  std::sort(ring.begin(), ring.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && lexicographic_less(a.second, b.second));
+  });
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    plane.hull_area += 0.5 * (ring[i].second - centre).cross(ring[(i + 1) % ring.size()].second - centre).dot(n);
+  return plane;
+}
+
+}  // namespace
+
 std::vector<HullPlane> hull_planes(const core::TriangleMesh& mesh) {
   const core::TriangleMesh hull = convex_hull(mesh);
   const double offset_tol = 1e-7 * size_of(mesh);
   const double cos_tol = std::cos(1e-7);
-  std::vector<HullPlane> planes;
+  // The hull's triangles grouped by plane: the first triangle's plane stands for its group.
+  std::vector<HullPlane> first;
+  std::vector<std::vector<Vec3>> corners;
   for (const auto& t : hull.triangles) {
     const Vec3 a = hull.vertices[t[0]], b = hull.vertices[t[1]], c = hull.vertices[t[2]];
     const Vec3 cross = (b - a).cross(c - a);
-    const double twice_area = cross.norm();
-    if (!(twice_area > 0)) continue;
-    const Vec3 n = cross / twice_area;
-    const double d = n.dot(a + b + c) / 3.0;
-    // Coplanar triangles of one hull face: few planes on a tessellated solid, so a linear search.
-    auto same = std::find_if(planes.begin(), planes.end(), [&](const HullPlane& p) {
-      return p.normal.dot(n) > cos_tol && std::abs(p.offset - d) < offset_tol;
-    });
-    if (same == planes.end()) planes.push_back({n, d, 0.0}), same = planes.end() - 1;
-    same->hull_area += 0.5 * twice_area;
+    if (!(cross.norm() > 0)) continue;
+    const Vec3 n = cross.normalized();
+    const double d = n.dot(a);
+    std::size_t g = 0;
+    while (g < first.size() && !(first[g].normal.dot(n) > cos_tol && std::abs(first[g].offset - d) < offset_tol)) ++g;
+    if (g == first.size()) first.push_back({n, d, 0.0}), corners.emplace_back();
+    corners[g].insert(corners[g].end(), {a, b, c});
   }
-  // Largest first; equal areas in the order of their normals, so that the choice is the same
-  // whatever order the hull's triangles came in.
+  std::vector<HullPlane> planes;
+  for (std::size_t g = 0; g < first.size(); ++g) planes.push_back(canonical_plane(corners[g], first[g].normal));
+  // Largest first; equal areas in the order of their normals, so that the order does not depend
+  // on the order the hull's triangles came in.
   std::sort(planes.begin(), planes.end(), [](const HullPlane& p, const HullPlane& q) {
     if (p.hull_area != q.hull_area) return p.hull_area > q.hull_area;
-    return std::lexicographical_compare(p.normal.data(), p.normal.data() + 3, q.normal.data(), q.normal.data() + 3);
+    return lexicographic_less(p.normal, q.normal);
   });
   return planes;
 }

@@ -87,6 +87,24 @@ TEST(LayFlat, AHullPlaneThatIsNoFaceIsNeverTheBed) {
   EXPECT_GE(area_on_bed(laid, 1e-9), 100.0 - 1e-6);  // at least the cube's face
 }
 
+// CGAL triangulates and orders the hull differently from call to call; the placement must not
+// follow (same spec, same bytes).
+TEST(LayFlat, TheSameMeshGivesTheSameBitsEveryTime) {
+  core::TriangleMesh m;
+  for (int i = 0; i < 4; ++i)
+    m = append_mesh(m, lathe_mesh(Vec3(10.0 * i, 3.0 * i * i, i), Vec3(0.3 * i, 0.4, 1 - 0.2 * i).normalized(),
+                                  {{0, 0}, {5, 0}, {5, 20}, {15, 20}, {15, 25}, {0, 25}}, 37 + i, 0.1 * i));
+  const geom::RigidTransform first = lay_flat(m);
+  const PrintOrientation print = print_orientation(m);
+  for (int k = 0; k < 10; ++k) {
+    const geom::RigidTransform again = lay_flat(m);
+    ASSERT_TRUE(again.rotation == first.rotation && again.translation == first.translation) << k;
+    const PrintOrientation p = print_orientation(m);
+    ASSERT_TRUE(p.placement.rotation == print.placement.rotation && p.placement.translation == print.placement.translation)
+        << k;
+  }
+}
+
 TEST(HullPlanes, CoplanarHullTrianglesAreOnePlane) {
   const auto planes = hull_planes(test::box_mesh(Vec3(0, 0, 0), Vec3(3, 2, 1)));
   ASSERT_EQ(planes.size(), 6u);

@@ -19,7 +19,9 @@ struct HullPlane {
 
 // The planes of the convex hull of mesh's vertices (convex_hull), coplanar hull triangles merged
 // (normals within 1e-7 rad, offsets within 1e-7 of the solid's size), largest hull area first;
-// empty for a flat or empty mesh.
+// empty for a flat or empty mesh. Each plane and its area are computed from the face's corners
+// alone: CGAL triangulates and orders the hull differently from call to call, and the same mesh
+// must give the same bits.
 std::vector<HullPlane> hull_planes(const core::TriangleMesh& mesh);
 
 // The area (mm²) of mesh's triangles that lie in the plane (every corner within 1e-6 of the

@@ -1,0 +1,120 @@
+// The print stage: the assembled linkage posed and turned for one print-in-place job, the
+// clearance coupon, and every part laid on the bed.
+#include "print_model.h"
+
+#include <algorithm>
+#include <limits>
+
+#include <tbb/parallel_for.h>
+
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/figures/figure_palette.h"
+#include "screwmesh/mesh/bed_placement.h"
+#include "screwmesh/mesh/clearance_coupon.h"
+#include "screwmesh/mesh/link_collisions.h"
+#include "screwmesh/mesh/print_orientation.h"
+#include "screwmesh/mesh/transform_mesh.h"
+
+namespace screwmesh::pipeline {
+namespace {
+
+constexpr const char* kPrint = "print";
+constexpr const char* kCoupon = "clearance-coupon";
+constexpr int kKeysTried = 8;     // poses of the motion compared for the print
+constexpr double kRowGap = 10.0;  // between neighbouring parts on the bed (mm)
+const figures::FigurePalette kPalette;
+
+// The four links at key k of the motion.
+std::array<core::TriangleMesh, 4> links_at(const LinkageMotion& motion, std::size_t k) {
+  std::array<core::TriangleMesh, 4> out;
+  for (int i = 0; i < 4; ++i) out[i] = mesh::transform_mesh(motion.links[i].mesh, motion.poses[k][i]);
+  return out;
+}
+
+core::TriangleMesh joined(const std::array<core::TriangleMesh, 4>& links) {
+  core::TriangleMesh all;
+  for (const auto& l : links) all = mesh::append_mesh(std::move(all), l);
+  return all;
+}
+
+// One candidate pose of the print: the key and the orientation that needs the least support there.
+struct PrintCandidate {
+  std::size_t key = 0;
+  mesh::PrintOrientation orientation;
+};
+
+// The print: kKeysTried keys evenly spread over the motion (a full turn's last key repeats its
+// first), each turned by print_orientation; the pose with the least overhang area (then the
+// lowest) whose links do not collide.
+core::TriangleMesh print_of(const LinkageMotion& motion) {
+  const std::size_t n = motion.theta_deg.size() - (motion.full_turn && motion.theta_deg.size() > 1 ? 1 : 0);
+  std::vector<PrintCandidate> c;
+  for (int i = 0; i < kKeysTried; ++i) {
+    const std::size_t k = std::size_t(i) * n / kKeysTried;
+    if (c.empty() || c.back().key != k) c.push_back({k, {}});
+  }
+  tbb::parallel_for(std::size_t(0), c.size(),
+                    [&](std::size_t i) { c[i].orientation = mesh::print_orientation(joined(links_at(motion, c[i].key))); });
+  std::sort(c.begin(), c.end(), [](const PrintCandidate& a, const PrintCandidate& b) {
+    if (a.orientation.overhang_area != b.orientation.overhang_area)
+      return a.orientation.overhang_area < b.orientation.overhang_area;
+    if (a.orientation.height != b.orientation.height) return a.orientation.height < b.orientation.height;
+    return a.key < b.key;
+  });
+  for (const PrintCandidate& p : c) {
+    const auto links = links_at(motion, p.key);
+    if (mesh::colliding_links(links).empty()) return mesh::transform_mesh(joined(links), p.orientation.placement);
+  }
+  throw core::InputError("solids", "\"print\": the links collide at every pose tried");
+}
+
+bool makes(const Task& task, std::string_view solid) {
+  const auto& solids = kind_of(task).solids;
+  return std::find(solids.begin(), solids.end(), solid) != solids.end();
+}
+
+}  // namespace
+
+bool is_print_solid(std::string_view solid) { return solid == kPrint || solid == kCoupon; }
+
+void add_print_parts(Model& m, const Task& task, const ModelOptions& options) {
+  for (const std::string& solid : options.solids) {
+    if (solid == kPrint) {
+      if (!makes(task, kPrint)) throw core::InputError("solids", "\"print\" needs a three-position task");
+      if (!m.motion) throw core::InputError("solids", "\"print\": the links collide at every pose");
+      m.parts.push_back({kPrint, print_of(*m.motion), kPalette.links[1]});
+    } else if (solid == kCoupon) {
+      mesh::ClearanceCouponOptions o;
+      o.chordal_error = options.chordal_error_mm;
+      m.parts.push_back({kCoupon, mesh::clearance_coupon(o).mesh, kPalette.links[3]});
+    }
+  }
+}
+
+void lay_parts_flat(std::vector<core::Part>& parts) {
+  tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t i) {
+    const geom::RigidTransform flat = mesh::lay_flat(parts[i].mesh);
+    parts[i].mesh = mesh::transform_mesh(std::move(parts[i].mesh), flat);
+  });
+}
+
+void arrange_on_bed(std::vector<core::Part>& parts) {
+  // Side by side: each part's box from the previous one's end, then the row moved to the middle.
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<geom::Vec3> shift(parts.size(), geom::Vec3::Zero());
+  double x = 0.0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    geom::Vec3 lo = geom::Vec3::Constant(inf), hi = -lo;
+    for (const auto& v : parts[i].mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+    if (parts[i].mesh.vertices.empty()) continue;
+    shift[i] = {x - lo.x(), -0.5 * (lo.y() + hi.y()), -lo.z()};
+    x += hi.x() - lo.x() + kRowGap;
+  }
+  const double middle = 0.5 * (x - kRowGap);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const geom::RigidTransform move{geom::Mat3::Identity(), shift[i] - middle * geom::Vec3::UnitX()};
+    parts[i].mesh = mesh::transform_mesh(std::move(parts[i].mesh), move);
+  }
+}
+
+}  // namespace screwmesh::pipeline

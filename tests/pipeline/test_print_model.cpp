@@ -1,0 +1,115 @@
+// The print stage: every part on the bed on a face, the print posed free of collisions and
+// turned for the least support, the clearance coupon, and what is refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/line.h"
+#include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/mesh/print_orientation.h"
+#include "screwmesh/pipeline/build_model.h"
+
+namespace screwmesh::pipeline {
+namespace {
+
+using geom::Vec3;
+
+// Tsai and Roth's task (Perez Gracia §5.3.1), the default sample's, as two screws from the origin
+// about z and through (0, 1, 0) about (sin 30°, 0, cos 30°).
+RelativeScrewsTask tsai_roth_task() {
+  const auto screw = [](const Vec3& at, const Vec3& dir, double deg, double t) {
+    return geom::FiniteScrew::from_axis(geom::Line::from_point_direction(at, dir), deg * M_PI / 180, t);
+  };
+  return {screw({0, 0, 0}, {0, 0, 1}, 40, 0.8), screw({0, 1, 0}, {0.5, 0, std::sqrt(0.75)}, 70, 0.6)};
+}
+
+ModelOptions with_solids(std::vector<std::string> solids) {
+  ModelOptions o;
+  o.solids = std::move(solids);
+  o.chordal_error_mm = 0.2;
+  return o;
+}
+
+struct Box {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+};
+Box box_of(const core::TriangleMesh& m) {
+  Box b;
+  for (const auto& v : m.vertices) b.lo = b.lo.cwiseMin(v), b.hi = b.hi.cwiseMax(v);
+  return b;
+}
+
+// The area of the triangles lying on the bed, z = 0.
+double area_on_bed(const core::TriangleMesh& m) {
+  double a = 0;
+  for (const auto& t : m.triangles) {
+    const Vec3 &p = m.vertices[t[0]], &q = m.vertices[t[1]], &r = m.vertices[t[2]];
+    if (std::abs(p.z()) < 1e-9 && std::abs(q.z()) < 1e-9 && std::abs(r.z()) < 1e-9) a += 0.5 * (q - p).cross(r - p).norm();
+  }
+  return a;
+}
+
+TEST(PrintModel, EveryPartLiesOnTheBedOnAFaceSideBySide) {
+  const Model m = build_model(tsai_roth_task(), with_solids({"tetrahedron", "links", "print", "clearance-coupon"}));
+  ASSERT_EQ(m.parts.size(), 7u);
+  EXPECT_EQ(m.parts[5].name, "print");
+  EXPECT_EQ(m.parts[6].name, "clearance-coupon");
+  double previous_end = -std::numeric_limits<double>::infinity();
+  for (const core::Part& p : m.parts) {
+    const Box b = box_of(p.mesh);
+    EXPECT_EQ(b.lo.z(), 0.0) << p.name;
+    EXPECT_GT(area_on_bed(p.mesh), 1.0) << p.name;  // a face on the bed, not a vertex or an edge
+    EXPECT_NEAR(b.lo.y() + b.hi.y(), 0.0, 1e-9) << p.name;
+    EXPECT_GE(b.lo.x(), previous_end + 10.0 - 1e-9) << p.name;
+    previous_end = b.hi.x();
+  }
+  // The tetrahedron on a face: three of its corners on the bed.
+  int on_bed = 0;
+  for (const auto& v : m.parts[0].mesh.vertices) on_bed += std::abs(v.z()) < 1e-9;
+  EXPECT_EQ(on_bed, 3);
+}
+
+TEST(PrintModel, PrintIsTheFourLinksApartAndTurnedForTheLeastOverhang) {
+  const Model m = build_model(tsai_roth_task(), with_solids({"print"}));
+  ASSERT_EQ(m.parts.size(), 1u);
+  const core::TriangleMesh& print = m.parts[0].mesh;
+  const mesh::MeshValidity v = mesh::check_mesh(print);
+  EXPECT_TRUE(v.valid);  // no two links intersect
+  EXPECT_EQ(v.components, 4u);
+  ASSERT_TRUE(m.motion);
+  std::size_t triangles = 0;
+  for (const auto& l : m.motion->links) triangles += l.mesh.triangle_count();
+  EXPECT_EQ(print.triangle_count(), triangles);
+  // As it lies, no candidate turn of the same pose needs less support.
+  const double here = mesh::overhang_area(print, -Vec3::UnitZ());
+  EXPECT_LE(here, mesh::print_orientation(print).overhang_area + 1e-6 * here);
+}
+
+TEST(PrintModel, AssemblyStaysInTheWorldFrame) {
+  const Model m = build_model(tsai_roth_task(), with_solids({"links", "assembly"}));
+  ASSERT_EQ(m.assembly.size(), 4u);
+  // The assembled links are where the motion puts them, not laid out: the same volumes, but the
+  // assembly's lowest point is not pinned to z = 0.
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& p : m.assembly) lowest = std::min(lowest, box_of(p.mesh).lo.z());
+  EXPECT_NE(lowest, 0.0);
+}
+
+TEST(PrintModel, CouponForEveryTaskPrintForSynthesisOnly) {
+  const LineDisplacementTask line{{1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const Model m = build_model(line, with_solids({"clearance-coupon"}));
+  ASSERT_EQ(m.parts.size(), 1u);
+  EXPECT_EQ(m.parts[0].name, "clearance-coupon");
+  EXPECT_TRUE(mesh::check_mesh(m.parts[0].mesh).valid);
+  try {
+    build_model(line, with_solids({"print"}));
+    ADD_FAILURE() << "print of a cylindroid task accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.field_path, "solids");
+  }
+}
+
+}  // namespace
+}  // namespace screwmesh::pipeline

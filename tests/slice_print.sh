@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The print parts through a real slicer (issue 15): runs the default sample and Perez Gracia's
+# example 2 with the print solids, then slices print.3mf, the clearance coupon and every part file
+# with PrusaSlicer and fails on any warning or error in its output; admesh checks print.stl
+# (nothing to fix, four parts).
+# Usage: slice_print.sh SCREWMESH_EXE SOURCE_DIR. Skipped (77) without prusa-slicer, except on CI,
+# where scripts/setup has installed it and the test must run.
+set -uo pipefail
+exe=$1 src=$2
+if ! command -v prusa-slicer >/dev/null 2>&1; then
+  [[ ${CI:-} == true ]] && { echo "prusa-slicer is missing on CI (scripts/setup installs it)"; exit 1; }
+  echo "prusa-slicer not installed: skipped"; exit 77
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+status=0
+fail() { echo "FAIL: $*"; status=1; }
+
+# The slicer's own lines on a clean slice: the start-up trace, progress ("NN => step") and the
+# result. Anything else it prints is a warning or an error.
+clean_line='^(\[[^]]*\] \[0x[0-9a-f]+\] \[trace\] .*|[0-9]+ => .*|Slicing result exported to .*)$'
+# A Prusa i3 MK3's bed and height, so that the sizes are checked against a real printer's.
+printer=(--bed-shape 0x0,250x0,250x210,0x210 --max-print-height 210)
+
+slice() {
+  local file=$1 log=$work/slice.log start end
+  start=$(date +%s%N)
+  prusa-slicer --export-gcode "${printer[@]}" --output "$work/out.gcode" "$file" >"$log" 2>&1
+  local rc=$?
+  end=$(date +%s%N)
+  printf '  %-46s %4d ms\n' "${file#"$work"/}" $(((end - start) / 1000000))
+  [[ $rc -eq 0 ]] || fail "prusa-slicer exit $rc on $file"
+  local noise
+  noise=$(grep -Ev "$clean_line" "$log")
+  [[ -z $noise ]] || fail "prusa-slicer on ${file#"$work"/}: $noise"
+  [[ -s $work/out.gcode ]] || fail "no G-code for $file"
+  rm -f "$work/out.gcode"
+}
+
+for sample in default run_perez_gracia_example2; do
+  spec=$work/$sample.json out=$work/$sample
+  jq '.solids = ["cylindroid", "tetrahedron", "links", "print", "clearance-coupon"] | .formats = ["stl", "3mf"]
+      | .figures = []' "$src/samples/$sample.json" >"$spec"
+  print=yes
+  if ! "$exe" run "$spec" --out "$out" >"$work/run.log" 2>&1; then
+    # Until the links turn free of collisions somewhere, example 2 has no pose to print: its
+    # other parts are sliced all the same. The default sample must make its print.
+    if [[ $sample != default ]] && grep -q 'the links collide at every pose' "$work/run.log"; then
+      echo "$sample: the links collide at every pose: no print, the other parts sliced"
+      print=no
+      jq '.solids -= ["print"]' "$spec" >"$spec.tmp" && mv "$spec.tmp" "$spec"
+      "$exe" run "$spec" --out "$out" >"$work/run.log" 2>&1 || { fail "screwmesh run $sample: $(tail -3 "$work/run.log")"; continue; }
+    else
+      fail "screwmesh run $sample: $(grep -m1 'error' "$work/run.log")"; continue
+    fi
+  fi
+  echo "$sample:"
+  # Every part file (not the assembly, which stays in the world frame), print.stl too.
+  for f in "$out"/*.3mf "$out"/print.stl; do
+    [[ -f $f && $(basename "$f") != assembly* ]] && slice "$f"
+  done
+  for need in clearance-coupon.3mf tetrahedron.3mf link-1.3mf; do
+    [[ -f $out/$need ]] || fail "$sample: no $need"
+  done
+  [[ $print == yes ]] || continue
+  [[ -f $out/print.3mf ]] || fail "$sample: no print.3mf"
+  # admesh: the print's STL needs no repair (its exit code is always 0: read its report).
+  report=$(admesh -e -d -v "$out/print.stl" 2>&1)
+  count() { grep -E "^$1 *:" <<<"$report" | head -1 | sed -E 's/^[^:]*: *([0-9]+).*/\1/'; }
+  for field in "Total disconnected facets" "Degenerate facets" "Edges fixed" "Facets removed" "Facets added" \
+               "Facets reversed" "Backwards edges" "Normals fixed"; do
+    n=$(count "$field")
+    [[ ${n:-x} == 0 ]] || fail "admesh: $sample print.stl $field: ${n:-missing}"
+  done
+  parts=$(count "Number of parts")
+  [[ ${parts:-0} == 4 ]] || fail "admesh: $sample print.stl has ${parts:-no} parts, not the 4 links"
+done
+exit $status

@@ -60,6 +60,16 @@ void read_figure_page(const nlohmann::json& j, const std::string& path, pipeline
   if (j.contains("labels")) f.text.labels = read_bool(j["labels"], child_path(path, "labels"));
   if (j.contains("legend")) f.text.legend = read_bool(j["legend"], child_path(path, "legend"));
   if (j.contains("font_pt")) f.text.font_pt = in_range(j["font_pt"], child_path(path, "font_pt"), 3, 36, " points");
+  if (j.contains("opacity")) {
+    const std::string at = child_path(path, "opacity");
+    if (!j["opacity"].is_object()) throw InputError(at, "expected an object of part name → opacity");
+    for (const auto& [part, value] : j["opacity"].items()) {
+      const std::string ap = child_path(at, part);
+      const double x = read_number(value, ap);
+      if (!(x > 0 && x <= 1)) throw InputError(ap, "must be in (0, 1]");
+      f.opacity[part] = x;
+    }
+  }
 }
 
 }  // namespace screwmesh::cli

@@ -12,7 +12,8 @@ namespace screwmesh::cli {
 // Reads the page fields of figure `j` (at spec path `path`) into f: "format" (png, pdf, svg),
 // "dpi" (pixels an inch, [36, 2400]), "size_mm" ([width, height] in millimetres, which sets the
 // size in pixels at that dpi; not together with "width" or "height"), "labels", "legend"
-// (true / false) and "font_pt" (label size in points, [3, 36]). InputError naming the field.
+// (true / false), "font_pt" (label size in points, [3, 36]) and "opacity" ({part name: (0, 1]},
+// over the preset's own). InputError naming the field.
 void read_figure_page(const nlohmann::json& j, const std::string& path, pipeline::FigureRequest& f);
 
 }  // namespace screwmesh::cli

@@ -57,7 +57,7 @@ int pixels(const json& j, const std::string& path) {
 
 pipeline::FigureRequest parse_figure(const json& j, const std::string& path, std::size_t index) {
   check_keys(j, path, {"name", "preset", "view", "width", "height", "samples", "transparent", "frames", "format",
-                       "size_mm", "dpi", "labels", "legend", "font_pt"});
+                       "size_mm", "dpi", "labels", "legend", "font_pt", "opacity"});
   pipeline::FigureRequest f;
   const json& preset = require(j, path, "preset");
   if (!preset.is_string() || preset.get<std::string>().empty())
@@ -87,7 +87,7 @@ pipeline::FigureRequest parse_figure(const json& j, const std::string& path, std
     if (n < 1 || n > 720 || n != std::floor(n)) throw InputError(child_path(path, "frames"), "expected an integer in [1, 720]");
     f.frames = static_cast<int>(n);
   }
-  read_figure_page(j, path, f);  // format, size_mm, dpi, labels, legend, font_pt
+  read_figure_page(j, path, f);  // format, size_mm, dpi, labels, legend, font_pt, opacity
   return f;
 }
 

@@ -108,6 +108,7 @@ raytrace::Figure styled(raytrace::Figure fig, const FigureRequest& f) {
   fig.options.background = f.transparent ? raytrace::Background::transparent : raytrace::Background::white;
   fig.text = f.text;
   fig.format = f.format;
+  for (const auto& [part, opacity] : f.opacity) fig.opacity[part] = opacity;
   return fig;
 }
 

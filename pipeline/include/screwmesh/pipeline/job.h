@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -27,6 +28,7 @@ struct FigureRequest {
   int frames = 0;                   // > 0: an image sequence of the preset's motion, NAME-0000.png …
   raytrace::FigureFormat format = raytrace::FigureFormat::png;  // the file: NAME.png, .pdf or .svg
   raytrace::FigureText text;        // labels, legend, font size, dpi
+  std::map<std::string, double> opacity;  // part name → opacity, over the preset's own
 };
 
 struct Job {

@@ -2,11 +2,44 @@
 #include "screwmesh/figures/ramahi_tokad_figures.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "screwmesh/figures/cylindroid_view.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::figures {
+
+namespace {
+
+// The surface with its slit closed: each vertex on the generator `edge0` (the boundary at α0)
+// and its nearest vertex on `edge1` (at α1), if closer than `gap`, moved to their midpoint, so
+// that the two boundary generators share their positions. The paper's α range stops 0.001 short
+// of ±π, which leaves a slit a ray can slip through: the silhouette pass drew it as a dotted
+// line. Closed, rays meet the surface there as anywhere else (watertight: the same positions).
+core::TriangleMesh closed_slit(core::TriangleMesh m, const geom::Line& edge0, const geom::Line& edge1,
+                               double gap) {
+  const double on = 1e-7 * gap;  // a vertex of an edge lies on its line, to rounding
+  std::vector<std::uint32_t> side0, side1;
+  for (std::uint32_t v = 0; v < m.vertices.size(); ++v) {
+    if (edge0.distance_to(m.vertices[v]) < on) side0.push_back(v);
+    else if (edge1.distance_to(m.vertices[v]) < on) side1.push_back(v);
+  }
+  for (const std::uint32_t a : side0) {
+    std::uint32_t best = a;
+    double best_d = gap;
+    for (const std::uint32_t b : side1) {
+      const double d = (m.vertices[b] - m.vertices[a]).norm();
+      if (d < best_d) best_d = d, best = b;
+    }
+    if (best == a) continue;
+    const Vec3 mid = 0.5 * (m.vertices[a] + m.vertices[best]);
+    m.vertices[a] = m.vertices[best] = mid;
+  }
+  return m;
+}
+
+}  // namespace
 
 geom::FiniteScrewCylindroid ramahi_tokad_example1() {
   return geom::FiniteScrewCylindroid(Vec3(0, 0.86602, 0.5), Vec3(8, 1.73205, 1),
@@ -19,6 +52,23 @@ raytrace::Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, core
   raytrace::Figure f;
   f.name = "ramahi-tokad-fig2";
   if (!surface.empty()) {
+    // The slit between α1 and α0 + 2π: as wide as the surface's two edges there lie apart.
+    double slit = 0;
+    // (The generator at α + π is the one at α run backwards, t → −t: across ±π the edges meet
+    // point to point either way round.)
+    for (int k = 0; k <= 16; ++k) {
+      const double t = ranges.t0 + (ranges.t1 - ranges.t0) * k / 16, back = ranges.t0 + ranges.t1 - t;
+      const Vec3 p = c.surface_point(ranges.alpha1, t);
+      slit = std::max(slit, std::min((p - c.surface_point(ranges.alpha0, t)).norm(),
+                                     (p - c.surface_point(ranges.alpha0, back)).norm()));
+    }
+    const auto generator = [&](double alpha) {
+      const Vec3 a = c.surface_point(alpha, ranges.t0);
+      return geom::Line::from_point_direction(a, c.surface_point(alpha, ranges.t1) - a);
+    };
+    const double span = std::abs(ranges.alpha1 - ranges.alpha0 - 2 * M_PI);
+    if (span < 0.01 && slit > 0)
+      surface = closed_slit(std::move(surface), generator(ranges.alpha0), generator(ranges.alpha1), 1.5 * slit);
     f.parts.push_back({"cylindroid-fsc", std::move(surface), palette.surface});
     f.legend.push_back({"finite screw cylindroid", palette.surface, raytrace::LegendEntry::Swatch::surface});
   }

@@ -231,4 +231,19 @@ TEST(PerezGraciaFigures, LinkageSequenceMovesTheCouplerUnderOneCamera) {
   EXPECT_GT(std::max(img[1].luminance(wx, wy), img[2].luminance(wx, wy)), 0.9);
 }
 
+// Issue 17: the presets whose cylindroid hid what they show draw it see-through; the others opaque.
+TEST(PerezGraciaFigures, CylindroidIsSeeThroughWhereItWouldHideTheScrewsOrTheLinkage) {
+  const TsaiRoth t;
+  const geom::BennettPose pose = t.linkage.at(t.linkage.reference_angle);
+  const std::vector<core::Part> links = {{"link-1", test::box_mesh(pose.feet[0], pose.feet[0] + Vec3::Constant(0.1)), Vec3(0.7, 0.2, 0.1)}};
+  const auto opacity = [](const Figure& f) {
+    const auto it = f.opacity.find("cylindroid");
+    return it == f.opacity.end() ? 1.0 : it->second;
+  };
+  EXPECT_LT(opacity(two_screw_cylindroid_figure(t.c, t.surface(), t.reach)), 0.6);              // Fig. 3.1
+  EXPECT_LT(opacity(linkage_cylindroid_figure(pose, t.c, t.surface(), links, t.reach)), 0.6);    // Fig. 6.5
+  EXPECT_EQ(opacity(linkage_cylindroid_figure(pose, t.c, t.surface(), {}, t.reach)), 1.0);       // Fig. 6.3
+  EXPECT_EQ(opacity(principal_axes_figure(t.c, t.surface(), t.reach)), 1.0);                      // Fig. 3.2
+}
+
 }  // namespace

@@ -59,4 +59,38 @@ TEST(PaperFigures, RamahiTokadFigure2DrawsTheNodalLineAndPrincipalAxes) {
   EXPECT_LT(img.luminance(x, y), 0.9);  // the cylindroid (or the lines on it), not background
 }
 
+TEST(PaperFigures, RamahiTokadFigure2DrawsNoLineAlongTheSlit) {
+  // α stops 0.001 short of ±π: a slit rays could slip through, which the silhouette pass drew
+  // as a dotted line along the boundary generator. Along it the surface must read as on either
+  // side of it: no pixel of the slit's generator darker than the surface a little beside it.
+  const auto c = ramahi_tokad_example1();
+  const FscRanges r;
+  Figure f = ramahi_tokad_figure2(c, fsc_grid(c, r, 240, 48), r, 16);
+  f.text.labels = f.text.legend = false;
+  f.options.width = 960;
+  f.options.height = 540;
+  f.options.threads = 2;
+  const Camera cam = frame_figure(f);
+  const Image img = render_figure(f);
+  const auto pixel = [&](const Vec3& p) {
+    double sx, sy, d;
+    cam.project(p, sx, sy, d);
+    return std::pair<int, int>{int((sx + 1) * 0.5 * img.width), int((1 - sy) * 0.5 * img.height)};
+  };
+  int checked = 0;
+  // The half t > 0, in front (t < 0 runs along the top, among the generators' tubes), clear of
+  // the nodal line's tube.
+  for (double t = 1.0; t <= 5.5; t += 0.025) {
+    const auto [x, y] = pixel(c.surface_point(r.alpha1, t));
+    const auto [bx, by] = pixel(c.surface_point(r.alpha1 - 0.05, t));
+    if (x < 1 || y < 1 || x >= img.width - 1 || y >= img.height - 1) continue;
+    double darkest = 1;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) darkest = std::min(darkest, img.luminance(x + dx, y + dy));
+    EXPECT_GT(darkest, img.luminance(bx, by) - 0.12) << "t " << t << " at " << x << "," << y;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
 }  // namespace

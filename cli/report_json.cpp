@@ -12,10 +12,18 @@ json report_json(const pipeline::Report& r) {
   if (r.assembly) {
     json ranges = json::array();
     for (const auto& f : r.assembly->collision_free_ranges_deg) ranges.push_back({f[0], f[1]});
-    out["assembly"] = {{"samples", r.assembly->samples},
-                       {"full_turn", r.assembly->full_turn},
+    const pipeline::AssemblyReport& a = *r.assembly;
+    out["assembly"] = {{"full_turn", a.full_turn},
+                       {"certified", a.certified},
                        {"collision_free_ranges_deg", ranges},
-                       {"input_angle_deg", r.assembly->input_angle_deg}};
+                       {"input_angle_deg", a.input_angle_deg},
+                       {"min_clearance_mm", a.min_clearance_mm},
+                       {"min_clearance_at", {{"input_angle_deg", a.min_clearance_at_deg},
+                                             {"links", {a.min_clearance_links[0], a.min_clearance_links[1]}}}},
+                       {"joint_clearance_mm", {{"radial", a.joint_clearance_mm}, {"axial", a.axial_clearance_mm}}},
+                       {"design", a.design},
+                       {"certificate", {{"distance_queries", a.distance_queries}, {"designs_tried", a.designs_tried}}}};
+    if (!a.full_turn) out["assembly"]["why_not_full_turn"] = a.why_not_full_turn;
   }
   out["task_kind"] = r.task_kind;
   out["scale_mm"] = r.scale_mm;

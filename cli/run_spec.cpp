@@ -135,6 +135,7 @@ pipeline::ModelOptions model_options(const json& j, const std::string& task_kind
   if (j.contains("scale_mm")) o.scale_mm = positive(j["scale_mm"], "scale_mm");
   if (j.contains("thickness_mm")) o.thickness_mm = positive(j["thickness_mm"], "thickness_mm");
   if (j.contains("clearance_mm")) o.clearance_mm = positive(j["clearance_mm"], "clearance_mm");
+  if (j.contains("axial_clearance_mm")) o.axial_clearance_mm = positive(j["axial_clearance_mm"], "axial_clearance_mm");
   if (j.contains("chordal_error_mm")) o.chordal_error_mm = positive(j["chordal_error_mm"], "chordal_error_mm");
   if (j.contains("assembly_angle_deg")) o.assembly_angle_deg = read_number(j["assembly_angle_deg"], "assembly_angle_deg");
   return o;
@@ -144,7 +145,7 @@ pipeline::ModelOptions model_options(const json& j, const std::string& task_kind
 
 RunSpec parse_run_spec(const json& j) {
   check_keys(j, "", {"description", "task", "solids", "formats", "figures", "scale_mm", "thickness_mm",
-                     "clearance_mm", "chordal_error_mm", "assembly_angle_deg"});
+                     "clearance_mm", "axial_clearance_mm", "chordal_error_mm", "assembly_angle_deg"});
   RunSpec s;
   const json& task = require(j, "", "task");
   if (!task.is_object() || task.size() != 1) {

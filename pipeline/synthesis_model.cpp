@@ -8,7 +8,10 @@
 #include "model_stages.h"
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/bennett_linkage.h"
+#include "screwmesh/core/short_number.h"
+#include "screwmesh/geom/link_design_search.h"
 #include "screwmesh/mesh/bennett_link_parts.h"
+#include "screwmesh/pipeline/job.h"
 #include "screwmesh/mesh/conoid_solid.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/link_collisions.h"
@@ -42,21 +45,55 @@ mesh::RuledSurface cylindroid_of(const geom::TwoScrewCylindroid& c, double scale
   return mesh::cylindroid_surface(frame, scale * c.amplitude, -0.5 * M_PI, 0.5 * M_PI, -reach, reach);
 }
 
-// The collision-free input angles of the assembly (relative to the build pose), in degrees;
+// The design in words, for report.json: offsets and sides per joint, the bars' routes.
+std::string design_words(const geom::LinkDesign& d) {
+  std::string out;
+  for (int k = 0; k < 4; ++k) {
+    const auto& r = d.route[k];
+    out += (k ? "; " : "") + std::string("joint ") + std::to_string(k + 1) + ": offset " +
+           core::short_number(d.offset[k]) + " mm, side " + (d.pin_side[k] > 0 ? "+" : "-") + "; link " +
+           std::to_string(k + 1) + ": " +
+           (r.reach > 0 ? "cranked, reach " + core::short_number(r.reach) + " mm, turns " +
+                              core::short_number(r.turn_start / kDeg) + "/" + core::short_number(r.turn_end / kDeg) +
+                              " deg, lifts " + core::short_number(r.lift_start) + "/" + core::short_number(r.lift_end) + " mm"
+                        : std::string("straight"));
+  }
+  return out;
+}
+
+// The certified free input angles of the design (relative to the build pose), in degrees;
 // input_angle_deg gets the middle of the widest free range.
-AssemblyReport collision_report(const mesh::BennettLinkParts& parts, const geom::BennettLinkage& linkage) {
-  const double ref = linkage.reference_angle;
-  const auto sweep = mesh::collision_free_theta(
-      parts, [&](double theta) { return linkage.at(ref + theta).axes; }, 36, 0.0, 2.0 * M_PI);
+AssemblyReport clearance_report(const geom::LinkDesignResult& found) {
+  const geom::LinkClearance& c = found.clearance;
   AssemblyReport r;
-  r.samples = sweep.theta.size();
-  r.full_turn = sweep.full_turn;
+  r.full_turn = c.full_turn;
+  r.certified = true;
   double widest = -1.0;
-  for (const auto& f : sweep.free_ranges) {
+  for (const auto& f : c.free_ranges) {
     r.collision_free_ranges_deg.push_back({f[0] / kDeg, f[1] / kDeg});
     if (f[1] - f[0] > widest) { widest = f[1] - f[0]; r.input_angle_deg = 0.5 * (f[0] + f[1]) / kDeg; }
   }
+  if (c.full_turn) r.input_angle_deg = 0.0;
+  if (std::isfinite(c.least.gap)) {
+    r.min_clearance_mm = c.least.gap;
+    r.min_clearance_at_deg = c.least.theta / kDeg;
+    r.min_clearance_links = {c.least.links[0] + 1, c.least.links[1] + 1};
+  }
+  r.joint_clearance_mm = found.layout.sizes.clearance;
+  r.axial_clearance_mm = found.layout.sizes.axial_clearance;
+  r.distance_queries = c.distance_queries;
+  r.designs_tried = found.designs_tried;
+  r.design = design_words(found.design);
+  r.why_not_full_turn = found.reason;
   return r;
+}
+
+// The links that collide at input angle θ (radians from the build pose) as a message.
+std::string colliding_at(const mesh::BennettLinkParts& links, const geom::BennettLinkage& linkage, double theta) {
+  const auto hits = mesh::colliding_links(mesh::posed_links(links, linkage.at(linkage.reference_angle + theta).axes));
+  std::string out;
+  for (const auto& h : hits) out += (out.empty() ? "" : ", ") + ("link-" + std::to_string(h[0] + 1)) + " and link-" + std::to_string(h[1] + 1);
+  return out;
 }
 
 // The linkage, in millimetres, and what it was built from.
@@ -185,20 +222,25 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
   const geom::BennettPose pose = l.linkage.at(l.linkage.reference_angle);
   const mesh::RuledSurface surface = cylindroid_of(syn.cylindroid, l.scale, 1.5 * l.size);
 
-  mesh::LinkPartOptions lo;
-  lo.scale = 1.0;  // the axes are in mm already
-  lo.clearance = options.clearance_mm;
-  lo.chordal_error = options.chordal_error_mm;
-  const bool want_links = wants(options, "links") || wants(options, "assembly") || options.links_shown;
+  const bool want_links = wants(options, "links") || wants(options, "assembly") || options.links_shown ||
+                          wants(options, "print");
   mesh::BennettLinkParts links;
   AssemblyReport sweep;
   core::TriangleMesh cylindroid_solid;
-  // The links with their collision sweep, and the cylindroid's solid: independent, so side by side.
+  // The link design, certified, and its parts; and the cylindroid's solid: independent, so side
+  // by side.
   side_by_side(
       [&] {
         if (!want_links) return;
-        links = mesh::bennett_link_parts(pose.axes, lo);
-        sweep = collision_report(links, l.linkage);
+        geom::LinkSizeOptions so;
+        so.clearance = options.clearance_mm;
+        so.axial_clearance = options.axial_clearance_mm;
+        const geom::LinkSizes sizes = geom::size_links(geom::link_lengths(pose.axes), so);
+        geom::LinkDesignSearchOptions search;
+        search.clearance.gap = options.clearance_mm;
+        const geom::LinkDesignResult found = geom::search_link_design(l.linkage, sizes, search);
+        links = mesh::bennett_link_parts(found.layout, options.chordal_error_mm);
+        sweep = clearance_report(found);
       },
       [&] {
         if (!wants(options, "cylindroid")) return;
@@ -209,6 +251,20 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
       });
   const double angle_deg = std::isnan(options.assembly_angle_deg) ? (want_links ? sweep.input_angle_deg : 0.0)
                                                                   : options.assembly_angle_deg;
+  // Never an assembly or print whose links interpenetrate: at the chosen angle the certificate
+  // must hold (or, at an angle it leaves out, the meshes must at least clear).
+  if (wants(options, "assembly") || wants(options, "print")) {
+    if (sweep.collision_free_ranges_deg.empty())
+      throw InvalidMeshError("assembly: no design of the links turns free of collisions (" + sweep.why_not_full_turn + ")");
+    bool inside = sweep.full_turn;
+    for (const auto& r : sweep.collision_free_ranges_deg)
+      for (const double turn : {-360.0, 0.0, 360.0}) inside |= angle_deg + turn >= r[0] && angle_deg + turn <= r[1];
+    if (!inside) {
+      const std::string hits = colliding_at(links, l.linkage, angle_deg * kDeg);
+      if (!hits.empty())
+        throw InvalidMeshError("assembly_angle_deg: at " + core::short_number(angle_deg) + " deg " + hits + " interpenetrate");
+    }
+  }
   const geom::BennettPose assembled = l.linkage.at(l.linkage.reference_angle + angle_deg * kDeg);
   const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<core::TriangleMesh, 4>{};
   add_solids(m, options, pose, l.size, cylindroid_solid, links, posed);

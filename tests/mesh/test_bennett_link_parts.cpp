@@ -5,6 +5,7 @@
 #include "random_geometry.h"
 #include "refused_argument.h"
 #include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/link_design_search.h"
 #include "screwmesh/mesh/bennett_link_parts.h"
 #include "screwmesh/mesh/link_collisions.h"
 #include "screwmesh/mesh/mesh_validity.h"
@@ -27,14 +28,19 @@ TEST(BennettFixture, LoopCloses) {
 
 TEST(BennettLinkParts, DefaultPartsAreValidAndAssembleWithTheClearance) {
   test::RandomGeometry rnd(41);
-  const auto linkage = test::DhBennett::from(60, 50 * M_PI / 180, 40, rnd.transform(30));
+  const auto linkage = test::DhBennett::from(80, 50 * M_PI / 180, 40 * 80.0 / 60.0, rnd.transform(30));
   const double theta = 1.1;
   const BennettLinkParts parts = bennett_link_parts(linkage.axes(theta));
-  const LinkPartDimensions& d = parts.dimensions;
-  EXPECT_NEAR(d.scale, 80.0 / 60.0, 1e-12);  // the longest link becomes 80 mm
+  const geom::LinkSizes& d = parts.layout.sizes;
   EXPECT_NEAR(d.link_lengths[0], 80, 1e-9);
   EXPECT_NEAR(d.link_lengths[1], 40 * 80.0 / 60.0, 1e-9);
   EXPECT_NEAR(d.hole_radius - d.pin_radius, 0.3, 1e-15);
+  // Captive: the head overhangs the hole, and every wall and feature prints (≥ 0.8 mm).
+  EXPECT_GE(d.head_radius - d.hole_radius, 0.8);
+  EXPECT_GE(2 * d.pin_radius, 0.8);
+  EXPECT_GE(2 * d.bar_radius, 0.8);
+  EXPECT_GE(d.boss_radius - d.hole_radius, 0.8);
+  EXPECT_GE(d.head_length, 0.8);
   for (int i = 0; i < 4; ++i) {
     const MeshValidity v = check_mesh(parts.links[i]);
     EXPECT_TRUE(v.valid) << "link " << i;
@@ -46,7 +52,7 @@ TEST(BennettLinkParts, DefaultPartsAreValidAndAssembleWithTheClearance) {
   // Shifting one link across its pin's axis by less than the clearance keeps it free; by more
   // than the clearance (plus the polygons' chordal error) it hits a neighbour.
   for (int i = 0; i < 4; ++i) {
-    const Vec3 across = geom::any_perpendicular(parts.axes[i].direction);
+    const Vec3 across = geom::any_perpendicular(parts.layout.axes[i].direction);
     for (const double shift : {0.2, 0.45}) {
       auto moved = parts.links;
       moved[i] = transform_mesh(moved[i], geom::RigidTransform::translation_along(across, shift));
@@ -59,19 +65,13 @@ TEST(BennettLinkParts, DefaultPartsAreValidAndAssembleWithTheClearance) {
 
 TEST(BennettLinkParts, PosedLinksFollowTheirJointAxes) {
   const auto linkage = test::DhBennett::from(50, 70 * M_PI / 180, 45);
-  LinkPartOptions o;
-  o.chordal_error = 0.2;
-  const BennettLinkParts parts = bennett_link_parts(linkage.axes(0.7), o);
+  const BennettLinkParts parts = bennett_link_parts(linkage.axes(0.7), {}, 0.2);
   for (double theta : {0.2, 2.0, 3.9, 5.5}) {
     const auto axes = linkage.axes(theta);
     for (int i = 0; i < 4; ++i) {
       const geom::RigidTransform m = link_motion(parts, i, axes);
-      // m carries the link's two build-pose axes (in mm) onto the axes at θ.
-      for (int k : {i, (i + 1) % 4}) {
-        const geom::Line built{parts.axes[k].direction, parts.dimensions.scale * parts.axes[k].moment};
-        const geom::Line target{axes[k].direction, parts.dimensions.scale * axes[k].moment};
-        ASSERT_LT(line_distance(m.apply(built), target), 1e-9 * parts.dimensions.scale * 50);
-      }
+      // m carries the link's two build-pose axes onto the axes at θ.
+      for (int k : {i, (i + 1) % 4}) ASSERT_LT(line_distance(m.apply(parts.layout.axes[k]), axes[k]), 1e-9 * 50);
     }
     const auto posed = posed_links(parts, axes);
     for (int i = 0; i < 4; ++i)
@@ -81,9 +81,7 @@ TEST(BennettLinkParts, PosedLinksFollowTheirJointAxes) {
 
 TEST(BennettLinkParts, ThetaSweepReportsTheFreeRange) {
   const auto linkage = test::DhBennett::from(60, 50 * M_PI / 180, 40);
-  LinkPartOptions o;
-  o.chordal_error = 0.2;
-  const BennettLinkParts parts = bennett_link_parts(linkage.axes(1.0), o);
+  const BennettLinkParts parts = bennett_link_parts(linkage.axes(1.0), {}, 0.2);
   const ThetaSweep sweep = collision_free_theta(parts, [&](double t) { return linkage.axes(t); }, 36);
   ASSERT_EQ(sweep.theta.size(), 36u);
   ASSERT_FALSE(sweep.free_ranges.empty());
@@ -112,9 +110,7 @@ TEST(BennettLinkParts, RandomBennettDesignsGiveValidPartsAndAFreeRange) {
     // b close to a makes β close to α: a linkage folded flat over most of its turn.
     const double b = a * rnd.uniform(0.4, 0.85);
     const auto linkage = test::DhBennett::from(a, alpha, b, rnd.transform(100));
-    LinkPartOptions o;
-    o.chordal_error = 0.25;
-    const BennettLinkParts parts = bennett_link_parts(linkage.axes(rnd.uniform(0, 2 * M_PI)), o);
+    const BennettLinkParts parts = bennett_link_parts(linkage.axes(rnd.uniform(0, 2 * M_PI)), {}, 0.25);
     for (int i = 0; i < 4; ++i) ASSERT_TRUE(check_mesh(parts.links[i]).valid) << k << " link " << i;
     // Somewhere on the turn the four parts clear one another.
     const ThetaSweep sweep = collision_free_theta(parts, [&](double t) { return linkage.axes(t); }, 8);
@@ -128,11 +124,9 @@ TEST(BennettLinkParts, RandomAxesGiveValidParts) {
   while (built < 50) {
     std::array<geom::Line, 4> axes;
     for (auto& l : axes) l = rnd.line(40);
-    LinkPartOptions o;
-    o.chordal_error = 0.6;
     BennettLinkParts parts;
     try {
-      parts = bennett_link_parts(axes, o);
+      parts = bennett_link_parts(axes, {}, 0.6);
     } catch (const core::InputError&) {
       continue;  // consecutive axes too close for bosses at this size
     }
@@ -155,12 +149,43 @@ TEST(BennettLinkParts, RefusesParallelOrMeetingAxesAndTightHoles) {
   axes[1] = geom::Line::from_point_direction(Vec3(5, 0, 0), Vec3::UnitY());  // meets axis 0
   EXPECT_THROW(bennett_link_parts(axes), core::InputError);
   const auto linkage = test::DhBennett::from(60, 0.9, 40);
-  LinkPartOptions o;
+  geom::LinkSizeOptions o;
   o.clearance = 4.0;
   EXPECT_THROW(bennett_link_parts(linkage.axes(1.0), o), core::InputError);
   EXPECT_EQ(test::refused_argument([&] { bennett_link_parts(linkage.axes(1.0), o); }), "clearance");
   o.clearance = -0.1;
   EXPECT_EQ(test::refused_argument([&] { bennett_link_parts(linkage.axes(1.0), o); }), "clearance");
+}
+
+// The certified design of LINK-DESIGN.md's linkage, checked on the meshes themselves with exact
+// predicates: no two links meet at 120 angles of the full turn, and each pin is captive (its
+// link slid along the joint axis by more than the axial clearance hits the mate's ring, by less
+// it does not).
+TEST(BennettLinkParts, CertifiedDesignClearsOnTheMeshesAndHoldsItsPins) {
+  geom::BennettLinkage l = geom::BennettLinkage::from_parameters(60, 45 * M_PI / 180, 60 * std::sin(80 * M_PI / 180) / std::sin(45 * M_PI / 180), 80 * M_PI / 180);
+  l.reference_angle = 1.0;
+  const auto axes = l.at(l.reference_angle).axes;
+  const geom::LinkDesignResult found = geom::search_link_design(l, geom::size_links(geom::link_lengths(axes)));
+  ASSERT_TRUE(found.clearance.full_turn);
+  const BennettLinkParts parts = bennett_link_parts(found.layout, 0.2);
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(check_mesh(parts.links[i]).valid) << i;
+  for (int k = 0; k < 120; ++k) {
+    const double theta = 2 * M_PI * k / 120;
+    ASSERT_TRUE(colliding_links(posed_links(parts, l.at(l.reference_angle + theta).axes)).empty()) << k;
+  }
+  const double g = found.layout.sizes.axial_clearance;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 u = axes[i].direction;
+    for (const double sign : {1.0, -1.0}) {
+      for (const double slide : {g - 0.1, g + 0.1}) {
+        auto moved = parts.links;
+        moved[i] = transform_mesh(moved[i], geom::RigidTransform::translation_along(u, sign * slide));
+        bool meets_mate = false;
+        for (const auto& p : colliding_links(moved)) meets_mate |= (p[0] == (i + 3) % 4 || p[1] == (i + 3) % 4);
+        EXPECT_EQ(meets_mate, slide > g) << "link " << i << " slid " << sign * slide;
+      }
+    }
+  }
 }
 
 }  // namespace

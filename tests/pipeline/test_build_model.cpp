@@ -96,10 +96,30 @@ TEST(BuildModel, AssemblyReportsItsSweepAndPose) {
   const Model m = build_model(tsai_roth(), o);
   ASSERT_TRUE(m.report.assembly.has_value());
   EXPECT_EQ(m.report.assembly->input_angle_deg, 200.0);
-  EXPECT_EQ(m.report.assembly->samples, 36u);
+  EXPECT_TRUE(m.report.assembly->certified);
+  EXPECT_GE(m.report.assembly->min_clearance_mm, o.clearance_mm);
+  EXPECT_EQ(m.report.assembly->joint_clearance_mm, o.clearance_mm);
   EXPECT_EQ(m.assembly.size(), 4u);
   EXPECT_TRUE(m.parts.empty());
   for (const auto& r : m.report.assembly->collision_free_ranges_deg) EXPECT_LT(r[0], r[1]);
+  // The keys of the motion run through the widest free range (or the full turn), one a degree.
+  ASSERT_TRUE(m.motion.has_value());
+  EXPECT_EQ(m.motion->full_turn, m.report.assembly->full_turn);
+  for (std::size_t k = 1; k < m.motion->theta_deg.size(); ++k) EXPECT_LE(m.motion->theta_deg[k] - m.motion->theta_deg[k - 1], 1.0 + 1e-9);
+}
+
+// Tsai and Roth's linkage (the default sample) turns fully by design, and a larger clearance is
+// kept all through the motion; at an angle the certificate leaves out, links that meet are refused.
+TEST(BuildModel, TheDefaultLinkageTurnsFullyWithTheClearance) {
+  for (const double clearance : {0.3, 0.6}) {
+    ModelOptions o = coarse({"assembly"});
+    o.clearance_mm = clearance;
+    const Model m = build_model(tsai_roth(), o);
+    ASSERT_TRUE(m.report.assembly.has_value());
+    EXPECT_TRUE(m.report.assembly->full_turn) << clearance << ": " << m.report.assembly->why_not_full_turn;
+    EXPECT_GE(m.report.assembly->min_clearance_mm, clearance);
+    EXPECT_EQ(m.motion->theta_deg.back() - m.motion->theta_deg.front(), 360.0);
+  }
 }
 
 }  // namespace

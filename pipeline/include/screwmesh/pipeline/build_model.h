@@ -15,7 +15,9 @@ struct ModelOptions {
   std::vector<std::string> solids;  // names from solid_names(), each one the task kind can make
   double scale_mm = 0.0;            // millimetres per input length unit; 0: sized from the geometry
   double thickness_mm = 1.2;        // wall of the printable cylindroid solid
-  double clearance_mm = 0.3;        // radial joint clearance of the link parts
+  double clearance_mm = 0.3;        // radial joint clearance of the link parts, and the least gap
+                                    // between two links all through the motion
+  double axial_clearance_mm = 0.3;  // axial gap between the two links at a joint, and pin head
   double chordal_error_mm = 0.05;   // tessellation tolerance
   double assembly_angle_deg = NAN;  // input angle θ of the assembly pose; NaN: the middle of the
                                     // widest collision-free range

@@ -18,13 +18,22 @@
 
 namespace screwmesh::pipeline {
 
-// The assembly's motion as the collision sweep found it: input angles θ from the build pose
-// (position 1), in degrees.
+// The assembly's motion as the certified clearance sweep found it (geom::link_clearance): input
+// angles θ from the build pose (position 1), in degrees.
 struct AssemblyReport {
-  std::size_t samples = 0;                                  // angles tried over one turn
-  bool full_turn = false;                                   // free at every one
+  bool full_turn = false;                                   // free over the whole cycle
+  bool certified = true;                                    // the ranges hold between samples too
   std::vector<std::array<double, 2>> collision_free_ranges_deg;
   double input_angle_deg = 0.0;                             // the pose of the assembly's files
+  double min_clearance_mm = 0.0;         // least certified gap between two links over the ranges
+  double min_clearance_at_deg = 0.0;     // where it occurs
+  std::array<int, 2> min_clearance_links{};  // between which links (1…4)
+  double joint_clearance_mm = 0.0;       // radial gap of pin and hole at every joint
+  double axial_clearance_mm = 0.0;       // axial gap between the links at every joint
+  std::size_t distance_queries = 0;      // the certificate's work: GJK distance queries
+  std::size_t designs_tried = 0;         // the design search's work
+  std::string design;                    // the chosen design, in words
+  std::string why_not_full_turn;         // empty on a full turn
 };
 
 // The exact numbers of a job, in the input's length unit (report.json).

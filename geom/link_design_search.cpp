@@ -1,0 +1,240 @@
+// The coordinate search over link designs (link_design_search.h).
+#include "screwmesh/geom/link_design_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/short_number.h"
+
+namespace screwmesh::geom {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+double wrapped(double theta) { return theta - 2 * M_PI * std::floor(theta / (2 * M_PI)); }
+
+// One variable of the design and the values it may take.
+struct Variable {
+  std::function<void(LinkDesign&, double)> set;
+  std::vector<double> values;
+};
+
+std::vector<Variable> variables(double r) {
+  std::vector<Variable> v;
+  for (int k = 0; k < 4; ++k) {
+    v.push_back({[k](LinkDesign& d, double x) { d.offset[k] = x; }, {}});
+    for (double f = -2; f <= 2; f += 0.5) v.back().values.push_back(f * r);
+    v.push_back({[k](LinkDesign& d, double x) { d.pin_side[k] = int(x); }, {1, -1}});
+  }
+  for (int i = 0; i < 4; ++i) {
+    v.push_back({[i](LinkDesign& d, double x) { d.route[i].reach = x; }, {0, 1.5 * r, 2 * r, 2.5 * r, 3 * r}});
+    const std::vector<double> turns{-90 * kDeg, -60 * kDeg, -30 * kDeg, 0, 30 * kDeg, 60 * kDeg, 90 * kDeg};
+    v.push_back({[i](LinkDesign& d, double x) { d.route[i].turn_start = x; }, turns});
+    v.push_back({[i](LinkDesign& d, double x) { d.route[i].turn_end = x; }, turns});
+    const std::vector<double> lifts{0, 0.5 * r, r, 1.5 * r, 2 * r, 3 * r};
+    v.push_back({[i](LinkDesign& d, double x) { d.route[i].lift_start = x; }, lifts});
+    v.push_back({[i](LinkDesign& d, double x) { d.route[i].lift_end = x; }, lifts});
+  }
+  return v;
+}
+
+double bar_length(const LinkLayout& l) {
+  double s = 0;
+  for (const auto& bar : l.bar)
+    for (std::size_t k = 1; k < bar.size(); ++k) s += (bar[k] - bar[k - 1]).norm();
+  return s;
+}
+
+// The extent of a part along the unit direction n: [lowest, highest] of x·n over its points.
+std::array<double, 2> extent_along(const ConvexPart& p, const Vec3& n) {
+  const double za = p.a.dot(n), zb = p.b.dot(n);
+  const Vec3 axis = p.b - p.a;
+  const double len = axis.norm();
+  const double c = len > 0 ? std::abs(axis.dot(n)) / len : 1.0;
+  const double r = p.rounded ? p.radius : p.radius * std::sqrt(std::max(0.0, 1 - c * c));
+  return {std::min(za, zb) - r, std::max(za, zb) + r};
+}
+
+// Neighbours k−1 and k turn about axis k through a full turn relative to each other, so a plane
+// square to axis k with all of link k (but its pin and head, inside link k−1's ring) on its side
+// s_k and all of link k−1 (but that ring) on the other separates them at every angle. The slack
+// (mm, < 0 when the plane does not separate) of the worst of the four joints.
+double separating_plane_slack(const LinkLayout& l) {
+  double worst = INFINITY;
+  const double g = l.sizes.axial_clearance;
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 u = l.axes[k].direction;
+    const double level = l.centre[k].dot(u);
+    const int s = l.design.pin_side[k];
+    for (const int link : {k, (k + 3) % 4}) {
+      const int side = link == k ? s : -s;
+      for (const LinkPiece& p : l.links[link]) {
+        if (p.joint == k) continue;  // the coaxial pieces: the joint's own gaps
+        const auto z = extent_along(p.part, u);
+        worst = std::min(worst, side > 0 ? z[0] - level - 0.5 * g : level - z[1] - 0.5 * g);
+      }
+    }
+  }
+  return worst;
+}
+
+class Search {
+ public:
+  Search(const BennettLinkage& linkage, const LinkSizes& sizes, const LinkDesignSearchOptions& o)
+      : linkage_(linkage), sizes_(sizes), o_(o), build_(linkage.at(linkage.reference_angle).axes) {
+    std::vector<double> theta;
+    for (int k = 0; k < o.samples; ++k) theta.push_back(2 * M_PI * k / o.samples);
+    // The flat poses (θ1 = 0, π) are where bars line up with the other joints (LINK-DESIGN.md).
+    for (const double flat : {0.0, M_PI})
+      for (const double d : {0.0, 0.5, -0.5, 1.5, -1.5, 4.0, -4.0, 10.0, -10.0})
+        theta.push_back(wrapped(flat + d * kDeg - linkage.reference_angle));
+    for (const double t : theta) {
+      const auto axes = linkage.at(linkage.reference_angle + t).axes;
+      std::array<RigidTransform, 4> m;
+      for (int i = 0; i < 4; ++i) m[i] = link_motion(build_, i, axes);
+      motions_.push_back(m);
+    }
+  }
+
+  // The sampled shortfall (mm summed over samples and pairs) below gap + margin, and the bars'
+  // length; stops early once the shortfall passes `bound`.
+  struct Score {
+    double shortfall = INFINITY, length = INFINITY;
+    bool operator<(const Score& o) const {
+      return shortfall < o.shortfall - 1e-9 || (shortfall <= o.shortfall + 1e-9 && length < o.length - 1e-9);
+    }
+  };
+  Score score(const LinkDesign& d, double bound) {
+    ++tried_;
+    LinkLayout layout;
+    try {
+      layout = link_layout(build_, sizes_, d);
+    } catch (const core::InputError&) {
+      return {};
+    }
+    const double target = o_.clearance.gap + o_.margin;
+    Score s{0.0, bar_length(layout)};
+    const LinkPairDistances distances(layout);
+    for (const auto& m : motions_) {
+      for (const double dist : distances(m, target)) s.shortfall += std::max(0.0, target - dist);
+      if (s.shortfall > bound) return s;
+    }
+    return s;
+  }
+
+  // Coordinate descent from d: each variable in turn takes its best value, until the sampled
+  // measure has no shortfall (then the bars are shortened no further: the certificate decides).
+  std::pair<LinkDesign, Score> descend(LinkDesign d) {
+    Score best = score(d, INFINITY);
+    const auto vars = variables(sizes_.boss_radius);
+    for (int round = 0; round < o_.rounds && best.shortfall > 0; ++round) {
+      bool improved = false;
+      for (const Variable& v : vars) {
+        for (const double x : v.values) {
+          if (tried_ >= o_.max_designs) return {d, best};
+          LinkDesign c = d;
+          v.set(c, x);
+          const Score s = score(c, best.shortfall + 1e-9);
+          if (s < best) best = s, d = c, improved = true;
+        }
+        if (best.shortfall <= 0) break;
+      }
+      if (!improved) break;
+    }
+    return {d, best};
+  }
+
+  // Joint sides and offsets whose separating planes have the most slack, by coordinate ascent
+  // for each of the 16 side patterns, best first.
+  std::vector<std::pair<double, LinkDesign>> separated(const LinkDesign& route) {
+    std::vector<std::pair<double, LinkDesign>> out;
+    const double r = sizes_.boss_radius;
+    for (int pattern = 0; pattern < 16; ++pattern) {
+      LinkDesign d = route;
+      for (int k = 0; k < 4; ++k) d.pin_side[k] = (pattern >> k) & 1 ? -1 : 1, d.offset[k] = 0;
+      auto slack = [&](const LinkDesign& c) {
+        try {
+          return separating_plane_slack(link_layout(build_, sizes_, c));
+        } catch (const core::InputError&) {
+          return -double(INFINITY);
+        }
+      };
+      double best = slack(d);
+      for (int round = 0; round < 4; ++round)
+        for (int k = 0; k < 4; ++k)
+          for (double f = -4; f <= 4; f += 0.25) {
+            LinkDesign c = d;
+            c.offset[k] = f * r;
+            const double sc = slack(c);
+            if (sc > best + 1e-9) best = sc, d = c;
+          }
+      out.push_back({best, d});
+    }
+    std::stable_sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    return out;
+  }
+
+  LinkDesignResult run();
+
+ private:
+  const BennettLinkage& linkage_;
+  LinkSizes sizes_;
+  LinkDesignSearchOptions o_;
+  std::array<Line, 4> build_;
+  std::vector<std::array<RigidTransform, 4>> motions_;
+  std::size_t tried_ = 0;
+};
+
+double widest(const LinkClearance& c) {
+  double w = 0;
+  for (const auto& r : c.free_ranges) w = std::max(w, r[1] - r[0]);
+  return w;
+}
+
+std::string reason_of(const LinkClearance& c) {
+  std::string why;
+  for (std::size_t k = 0; k < c.blocking_links.size(); ++k) {
+    why += (k ? "; " : "") + std::string("links ") + std::to_string(c.blocking_links[k][0] + 1) + " and " +
+           std::to_string(c.blocking_links[k][1] + 1) + " come nearer than the clearance at " +
+           core::short_number(c.blocking_theta[k] / kDeg) + " deg";
+  }
+  return why;
+}
+
+// From the best separating-plane starts, straight and cranked, the first design the sampled
+// measure passes is certified; the widest certified free range wins when none turns fully.
+LinkDesignResult Search::run() {
+  LinkDesign straight, cranked;
+  for (auto& r : cranked.route) r.reach = 2 * sizes_.boss_radius;
+  LinkDesignResult best;
+  double best_width = -1;
+  int certified = 0;
+  for (const LinkDesign& route : {cranked, straight}) {
+    const auto starts = separated(route);
+    for (std::size_t k = 0; k < 2 && k < starts.size() && certified < o_.certified_candidates; ++k) {
+      const auto [d, s] = descend(starts[k].second);
+      if (!std::isfinite(s.shortfall)) continue;
+      ++certified;
+      LinkLayout layout = link_layout(build_, sizes_, d);
+      LinkClearance c = link_clearance(linkage_, layout, o_.clearance);
+      const double w = c.full_turn ? 4 * M_PI : widest(c);
+      if (w > best_width) best_width = w, best = {d, std::move(layout), std::move(c), 0, ""};
+      if (best.clearance.full_turn) break;
+    }
+    if (best.clearance.full_turn) break;
+  }
+  best.designs_tried = tried_;
+  if (!best.clearance.full_turn) best.reason = reason_of(best.clearance);
+  return best;
+}
+
+}  // namespace
+
+LinkDesignResult search_link_design(const BennettLinkage& linkage, const LinkSizes& sizes,
+                                    const LinkDesignSearchOptions& options) {
+  return Search(linkage, sizes, options).run();
+}
+
+}  // namespace screwmesh::geom

@@ -63,7 +63,8 @@ std::string ReportTables::cell(const std::string& ptr) {
   const Ptr p(ptr);
   if (!report_.contains(p)) return "<td class=\"none\">—</td>";
   shown_.insert(ptr);
-  const char* kind = report_.at(p).is_array() ? "num vec" : "num";  // a vector may wrap between its numbers
+  // A vector may wrap between its numbers, a sentence between its words.
+  const char* kind = report_.at(p).is_array() ? "num vec" : report_.at(p).is_string() ? "num text" : "num";
   return std::string("<td class=\"") + kind + "\" data-ptr=\"" + html_escape(ptr) + "\">" + html_escape(value_text(report_.at(p))) + "</td>";
 }
 

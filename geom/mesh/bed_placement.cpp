@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -70,19 +71,35 @@ std::vector<HullPlane> hull_planes(const core::TriangleMesh& mesh) {
   const core::TriangleMesh hull = convex_hull(mesh);
   const double offset_tol = 1e-7 * size_of(mesh);
   const double cos_tol = std::cos(1e-7);
-  // The hull's triangles grouped by plane: the first triangle's plane stands for its group.
-  std::vector<HullPlane> first;
-  std::vector<std::vector<Vec3>> corners;
+  // The hull's triangles grouped by plane, visited in order of the x of their normals: a group's
+  // first triangle stands for it, and only the groups begun within the normal tolerance of the
+  // current x (the last ones begun) can take it.
+  struct Facet {
+    Vec3 n;
+    double d;
+    std::array<Vec3, 3> corners;
+  };
+  std::vector<Facet> facets;
   for (const auto& t : hull.triangles) {
     const Vec3 a = hull.vertices[t[0]], b = hull.vertices[t[1]], c = hull.vertices[t[2]];
     const Vec3 cross = (b - a).cross(c - a);
     if (!(cross.norm() > 0)) continue;
     const Vec3 n = cross.normalized();
-    const double d = n.dot(a);
-    std::size_t g = 0;
-    while (g < first.size() && !(first[g].normal.dot(n) > cos_tol && std::abs(first[g].offset - d) < offset_tol)) ++g;
-    if (g == first.size()) first.push_back({n, d, 0.0}), corners.emplace_back();
-    corners[g].insert(corners[g].end(), {a, b, c});
+    facets.push_back({n, n.dot(a), {a, b, c}});
+  }
+  std::sort(facets.begin(), facets.end(), [](const Facet& p, const Facet& q) { return p.n.x() < q.n.x(); });
+  const double window = 2e-7;  // |Δn.x| ≤ |Δn| ≤ the angle, 1e-7 rad
+  std::vector<HullPlane> first;
+  std::vector<std::vector<Vec3>> corners;
+  for (const Facet& f : facets) {
+    std::size_t g = first.size();
+    for (std::size_t k = first.size(); k-- > 0 && first[k].normal.x() >= f.n.x() - window;)
+      if (first[k].normal.dot(f.n) > cos_tol && std::abs(first[k].offset - f.d) < offset_tol) {
+        g = k;
+        break;
+      }
+    if (g == first.size()) first.push_back({f.n, f.d, 0.0}), corners.emplace_back();
+    corners[g].insert(corners[g].end(), f.corners.begin(), f.corners.end());
   }
   std::vector<HullPlane> planes;
   for (std::size_t g = 0; g < first.size(); ++g) planes.push_back(canonical_plane(corners[g], first[g].normal));
@@ -155,15 +172,62 @@ geom::RigidTransform onto_bed(const core::TriangleMesh& mesh, const Vec3& down) 
   return m;
 }
 
+namespace {
+
+// The planar faces of mesh: its triangles grouped by plane (normals within 1e-7 rad, offsets
+// within 1e-7 of the size), each group with its total area, largest first. The mesh's own
+// triangle order decides the grouping, so the same mesh gives the same faces.
+std::vector<HullPlane> planar_faces(const core::TriangleMesh& mesh, double size) {
+  struct Facet {
+    Vec3 n;
+    double d, area;
+  };
+  std::vector<Facet> facets;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    const Vec3 cross = (b - a).cross(c - a);
+    const double twice = cross.norm();
+    if (!(twice > 0)) continue;
+    const Vec3 n = cross / twice;
+    facets.push_back({n, n.dot(a), 0.5 * twice});
+  }
+  std::stable_sort(facets.begin(), facets.end(), [](const Facet& p, const Facet& q) { return p.n.x() < q.n.x(); });
+  const double cos_tol = std::cos(1e-7), offset_tol = 1e-7 * size, window = 2e-7;
+  std::vector<HullPlane> faces;
+  for (const Facet& f : facets) {
+    std::size_t g = faces.size();
+    for (std::size_t k = faces.size(); k-- > 0 && faces[k].normal.x() >= f.n.x() - window;)
+      if (faces[k].normal.dot(f.n) > cos_tol && std::abs(faces[k].offset - f.d) < offset_tol) {
+        g = k;
+        break;
+      }
+    if (g == faces.size()) faces.push_back({f.n, f.d, 0.0});
+    faces[g].hull_area += f.area;
+  }
+  std::stable_sort(faces.begin(), faces.end(), [](const HullPlane& p, const HullPlane& q) { return p.hull_area > q.hull_area; });
+  return faces;
+}
+
+}  // namespace
+
 geom::RigidTransform lay_flat(const core::TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) return geom::RigidTransform::identity();
+  // The largest planar face that the whole solid lies behind is the largest contact there is
+  // (a plane touches the bed only where faces lie in it): faces by area until one supports the
+  // solid, each test O(vertices). A solid with no such face among its kMaxFaces largest falls
+  // back to the convex hull's planes.
+  constexpr std::size_t kMaxFaces = 4096;
+  const double size = size_of(mesh), tol = 1e-6 * size;
+  const std::vector<HullPlane> faces = planar_faces(mesh, size);
+  for (std::size_t i = 0; i < faces.size() && i < kMaxFaces; ++i) {
+    const HullPlane& f = faces[i];
+    const bool supports = std::all_of(mesh.vertices.begin(), mesh.vertices.end(),
+                                      [&](const Vec3& v) { return f.normal.dot(v) <= f.offset + tol; });
+    if (supports) return onto_bed(mesh, f.normal);
+  }
   const std::vector<HullPlane> planes = hull_planes(mesh);
   if (planes.empty()) return geom::RigidTransform::identity();
-  const std::vector<double> contact = contact_areas(mesh, planes);
-  // The planes come largest hull area first, so a strict improvement keeps the larger on a tie.
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < planes.size(); ++i)
-    if (contact[i] > contact[best] * (1 + 1e-9)) best = i;
-  return onto_bed(mesh, planes[best].normal);
+  return onto_bed(mesh, planes.front().normal);
 }
 
 }  // namespace screwmesh::mesh

@@ -81,9 +81,17 @@ PrintOrientation print_orientation(const core::TriangleMesh& mesh, int candidate
   PrintOrientation best;
   bool found = false;
   const auto rests = [](const PrintOrientation& o) { return o.contact_area >= kMinContact; };
+  // The largest planes, and the planes of largest contact the solid can rest on over an area.
+  const std::size_t k = std::size_t(std::max(1, candidates));
+  std::vector<char> tried(planes.size(), 0);
+  for (std::size_t i = 0; i < planes.size() && i < k; ++i) tried[i] = 1;
+  std::vector<std::size_t> by_contact(planes.size());
+  for (std::size_t i = 0; i < planes.size(); ++i) by_contact[i] = i;
+  std::stable_sort(by_contact.begin(), by_contact.end(), [&](std::size_t a, std::size_t b) { return contact[a] > contact[b]; });
+  for (std::size_t j = 0; j < by_contact.size() && j < k && contact[by_contact[j]] >= kMinContact; ++j)
+    tried[by_contact[j]] = 1;
   for (std::size_t i = 0; i < planes.size(); ++i) {
-    // The largest planes, and every plane the solid can rest on over an area.
-    if (i >= std::size_t(std::max(1, candidates)) && !(contact[i] >= kMinContact)) continue;
+    if (!tried[i]) continue;
     PrintOrientation c;
     c.down = planes[i].normal;
     c.overhang_area = overhang_of(mesh, f, c.down, 45.0);

@@ -36,11 +36,12 @@ std::vector<double> contact_areas(const core::TriangleMesh& mesh, const std::vec
 // lowest point at z = 0 and the centre of the bounding box over x = y = 0.
 geom::RigidTransform onto_bed(const core::TriangleMesh& mesh, const geom::Vec3& down);
 
-// The rigid motion that lays mesh on the bed on a printable face: the hull plane over which the
-// mesh touches the bed with the largest area (contact_area; ties to the larger hull area), so that
-// the first layer is an area, never a vertex or an edge; on a mesh with no planar hull face (a
-// sphere), the hull plane of largest area.
-// Identity for an empty or flat mesh.
+// The rigid motion that lays mesh on the bed on a printable face: its largest planar face (its
+// triangles grouped by plane, by total area) that the whole solid lies behind, so that the first
+// layer is that face, never a vertex or an edge; this is the hull plane of largest contact_area.
+// On a solid with no such face among its 4096 largest (no planar hull face: a sphere is
+// tessellated, so it has one), the hull plane of largest area. Identity for an empty mesh. Cost:
+// sorting the triangles, and O(vertices) per face tried.
 geom::RigidTransform lay_flat(const core::TriangleMesh& mesh);
 
 }  // namespace screwmesh::mesh

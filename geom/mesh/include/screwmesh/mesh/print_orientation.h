@@ -23,8 +23,8 @@ struct PrintOrientation {
   double height = 0.0;             // mm above the bed
 };
 
-// Among the `candidates` largest planes of mesh's convex hull (hull_planes) and every hull plane
-// the solid touches over at least 1 mm² (contact_area), the one to rest on
+// Among the `candidates` largest planes of mesh's convex hull (hull_planes) and the `candidates`
+// hull planes of largest contact_area (at least 1 mm²), the one to rest on
 // that leaves the least overhang_area at 45°, ties (within 0.1 % of the surface area) to the
 // lower height, then to the larger contact area; a plane that touches the solid over at least
 // 1 mm² (contact_area) always before one that does not (the first layer needs an area). Throws core::InputError("mesh", …) for a mesh

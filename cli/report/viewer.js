@@ -22,7 +22,12 @@
   const bytes = new Uint8Array(binary.length);
   for (let i = 0; i < binary.length; ++i) bytes[i] = binary.charCodeAt(i);
 
-  const renderer = new T.WebGLRenderer({ canvas, antialias: true });
+  let renderer;
+  try {
+    renderer = new T.WebGLRenderer({ canvas, antialias: true });
+  } catch (e) {
+    return fail('this browser gives no WebGL (' + (e && e.message ? e.message : e) + ')');
+  }
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   const scene = new T.Scene();
   scene.background = new T.Color(0xf4f5f7);

@@ -26,12 +26,53 @@ double size_of(const core::TriangleMesh& mesh) {
   return std::max(1.0, (hi - lo).maxCoeff());
 }
 
-}  // namespace
-
-namespace {
-
 bool lexicographic_less(const Vec3& a, const Vec3& b) {
   return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
+// One triangle's plane: unit normal n, offset d = n·corner, area; `index` into the triangles.
+struct TrianglePlane {
+  Vec3 n;
+  double d, area;
+  std::size_t index;
+};
+
+// The planes of the non-degenerate triangles of mesh.
+std::vector<TrianglePlane> triangle_planes(const core::TriangleMesh& mesh) {
+  std::vector<TrianglePlane> out;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    const Vec3 cross = (b - a).cross(c - a);
+    const double twice = cross.norm();
+    if (twice > 0) out.push_back({cross / twice, cross.dot(a) / twice, 0.5 * twice, i});
+  }
+  return out;
+}
+
+// Coplanar triangles grouped (normals within 1e-7 rad, offsets within 1e-7 of `size`): each
+// triangle's group, in the order of `planes`, and each group's plane (its first triangle's,
+// area 0). Visited in order of the x of the normals, so that only the groups begun within the
+// tolerance of the current x, the last ones, can take a triangle; ties keep the given order.
+std::vector<std::size_t> group_by_plane(const std::vector<TrianglePlane>& planes, double size,
+                                        std::vector<HullPlane>& groups) {
+  std::vector<std::size_t> order(planes.size()), group(planes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return planes[i].n.x() < planes[j].n.x(); });
+  const double cos_tol = std::cos(1e-7), offset_tol = 1e-7 * size, window = 2e-7;  // |Δn.x| ≤ the angle
+  groups.clear();
+  for (const std::size_t i : order) {
+    const TrianglePlane& f = planes[i];
+    std::size_t g = groups.size();
+    for (std::size_t k = groups.size(); k-- > 0 && groups[k].normal.x() >= f.n.x() - window;)
+      if (groups[k].normal.dot(f.n) > cos_tol && std::abs(groups[k].offset - f.d) < offset_tol) {
+        g = k;
+        break;
+      }
+    if (g == groups.size()) groups.push_back({f.n, f.d, 0.0});
+    group[i] = g;
+  }
+  return group;
 }
 
 // The plane through a hull face from its corners alone (not from how the hull triangulated it,
@@ -69,38 +110,13 @@ HullPlane canonical_plane(std::vector<Vec3> corners, const Vec3& outward) {
 
 std::vector<HullPlane> hull_planes(const core::TriangleMesh& mesh) {
   const core::TriangleMesh hull = convex_hull(mesh);
-  const double offset_tol = 1e-7 * size_of(mesh);
-  const double cos_tol = std::cos(1e-7);
-  // The hull's triangles grouped by plane, visited in order of the x of their normals: a group's
-  // first triangle stands for it, and only the groups begun within the normal tolerance of the
-  // current x (the last ones begun) can take it.
-  struct Facet {
-    Vec3 n;
-    double d;
-    std::array<Vec3, 3> corners;
-  };
-  std::vector<Facet> facets;
-  for (const auto& t : hull.triangles) {
-    const Vec3 a = hull.vertices[t[0]], b = hull.vertices[t[1]], c = hull.vertices[t[2]];
-    const Vec3 cross = (b - a).cross(c - a);
-    if (!(cross.norm() > 0)) continue;
-    const Vec3 n = cross.normalized();
-    facets.push_back({n, n.dot(a), {a, b, c}});
-  }
-  std::sort(facets.begin(), facets.end(), [](const Facet& p, const Facet& q) { return p.n.x() < q.n.x(); });
-  const double window = 2e-7;  // |Δn.x| ≤ |Δn| ≤ the angle, 1e-7 rad
+  // The hull's triangles grouped by plane; each plane then made from its group's corners.
+  const std::vector<TrianglePlane> facets = triangle_planes(hull);
   std::vector<HullPlane> first;
-  std::vector<std::vector<Vec3>> corners;
-  for (const Facet& f : facets) {
-    std::size_t g = first.size();
-    for (std::size_t k = first.size(); k-- > 0 && first[k].normal.x() >= f.n.x() - window;)
-      if (first[k].normal.dot(f.n) > cos_tol && std::abs(first[k].offset - f.d) < offset_tol) {
-        g = k;
-        break;
-      }
-    if (g == first.size()) first.push_back({f.n, f.d, 0.0}), corners.emplace_back();
-    corners[g].insert(corners[g].end(), f.corners.begin(), f.corners.end());
-  }
+  const std::vector<std::size_t> group = group_by_plane(facets, size_of(mesh), first);
+  std::vector<std::vector<Vec3>> corners(first.size());
+  for (std::size_t i = 0; i < facets.size(); ++i)
+    for (const std::uint32_t v : hull.triangles[facets[i].index]) corners[group[i]].push_back(hull.vertices[v]);
   std::vector<HullPlane> planes;
   for (std::size_t g = 0; g < first.size(); ++g) planes.push_back(canonical_plane(corners[g], first[g].normal));
   // Largest first; equal areas in the order of their normals, so that the order does not depend
@@ -178,32 +194,10 @@ namespace {
 // within 1e-7 of the size), each group with its total area, largest first. The mesh's own
 // triangle order decides the grouping, so the same mesh gives the same faces.
 std::vector<HullPlane> planar_faces(const core::TriangleMesh& mesh, double size) {
-  struct Facet {
-    Vec3 n;
-    double d, area;
-  };
-  std::vector<Facet> facets;
-  for (const auto& t : mesh.triangles) {
-    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    const Vec3 cross = (b - a).cross(c - a);
-    const double twice = cross.norm();
-    if (!(twice > 0)) continue;
-    const Vec3 n = cross / twice;
-    facets.push_back({n, n.dot(a), 0.5 * twice});
-  }
-  std::stable_sort(facets.begin(), facets.end(), [](const Facet& p, const Facet& q) { return p.n.x() < q.n.x(); });
-  const double cos_tol = std::cos(1e-7), offset_tol = 1e-7 * size, window = 2e-7;
+  const std::vector<TrianglePlane> facets = triangle_planes(mesh);
   std::vector<HullPlane> faces;
-  for (const Facet& f : facets) {
-    std::size_t g = faces.size();
-    for (std::size_t k = faces.size(); k-- > 0 && faces[k].normal.x() >= f.n.x() - window;)
-      if (faces[k].normal.dot(f.n) > cos_tol && std::abs(faces[k].offset - f.d) < offset_tol) {
-        g = k;
-        break;
-      }
-    if (g == faces.size()) faces.push_back({f.n, f.d, 0.0});
-    faces[g].hull_area += f.area;
-  }
+  const std::vector<std::size_t> group = group_by_plane(facets, size, faces);
+  for (std::size_t i = 0; i < facets.size(); ++i) faces[group[i]].hull_area += facets[i].area;
   std::stable_sort(faces.begin(), faces.end(), [](const HullPlane& p, const HullPlane& q) { return p.hull_area > q.hull_area; });
   return faces;
 }

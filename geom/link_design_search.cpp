@@ -21,11 +21,12 @@ struct Variable {
   std::vector<double> values;
 };
 
-std::vector<Variable> variables(double r) {
+// r: the boss radius; span: the largest joint offset, in boss radii.
+std::vector<Variable> variables(double r, double span) {
   std::vector<Variable> v;
   for (int k = 0; k < 4; ++k) {
     v.push_back({[k](LinkDesign& d, double x) { d.offset[k] = x; }, {}});
-    for (double f = -2; f <= 2; f += 0.5) v.back().values.push_back(f * r);
+    for (double f = -span; f <= span + 1e-9; f += 0.5) v.back().values.push_back(f * r);
     v.push_back({[k](LinkDesign& d, double x) { d.pin_side[k] = int(x); }, {1, -1}});
   }
   for (int i = 0; i < 4; ++i) {
@@ -126,14 +127,15 @@ class Search {
 
   // Coordinate descent from d: each variable in turn takes its best value, until the sampled
   // measure has no shortfall (then the bars are shortened no further: the certificate decides).
-  std::pair<LinkDesign, Score> descend(LinkDesign d) {
+  std::pair<LinkDesign, Score> descend(LinkDesign d, double span, std::size_t budget) {
     Score best = score(d, INFINITY);
-    const auto vars = variables(sizes_.boss_radius);
+    const auto vars = variables(sizes_.boss_radius, span);
+    budget = std::min(o_.max_designs, tried_ + budget);
     for (int round = 0; round < o_.rounds && best.shortfall > 0; ++round) {
       bool improved = false;
       for (const Variable& v : vars) {
         for (const double x : v.values) {
-          if (tried_ >= o_.max_designs) return {d, best};
+          if (tried_ >= budget) return {d, best};
           LinkDesign c = d;
           v.set(c, x);
           const Score s = score(c, best.shortfall + 1e-9);
@@ -148,7 +150,7 @@ class Search {
 
   // Joint sides and offsets whose separating planes have the most slack, by coordinate ascent
   // for each of the 16 side patterns, best first.
-  std::vector<std::pair<double, LinkDesign>> separated(const LinkDesign& route) {
+  std::vector<std::pair<double, LinkDesign>> separated(const LinkDesign& route, double span) {
     std::vector<std::pair<double, LinkDesign>> out;
     const double r = sizes_.boss_radius;
     for (int pattern = 0; pattern < 16; ++pattern) {
@@ -164,7 +166,7 @@ class Search {
       double best = slack(d);
       for (int round = 0; round < 4; ++round)
         for (int k = 0; k < 4; ++k)
-          for (double f = -4; f <= 4; f += 0.25) {
+          for (double f = -span; f <= span + 1e-9; f += 0.25) {
             LinkDesign c = d;
             c.offset[k] = f * r;
             const double sc = slack(c);
@@ -203,30 +205,32 @@ std::string reason_of(const LinkClearance& c) {
   return why;
 }
 
-// From the best separating-plane starts, straight and cranked, the first design the sampled
-// measure passes is certified; the widest certified free range wins when none turns fully.
+// From the best separating-plane starts, cranked and straight, with joint offsets up to 3.5 and
+// then 5 boss radii (a wider span finds more, a narrower one smaller links), each descent is
+// certified; the first full turn wins, else the widest certified free range.
 LinkDesignResult Search::run() {
   LinkDesign straight, cranked;
   for (auto& r : cranked.route) r.reach = 2 * sizes_.boss_radius;
   LinkDesignResult best;
   double best_width = -1;
-  int certified = 0;
-  for (const LinkDesign& route : {cranked, straight}) {
-    const auto starts = separated(route);
-    for (std::size_t k = 0; k < 2 && k < starts.size() && certified < o_.certified_candidates; ++k) {
-      const auto [d, s] = descend(starts[k].second);
-      if (!std::isfinite(s.shortfall)) continue;
-      ++certified;
-      LinkLayout layout = link_layout(build_, sizes_, d);
-      LinkClearance c = link_clearance(linkage_, layout, o_.clearance);
-      const double w = c.full_turn ? 4 * M_PI : widest(c);
-      if (w > best_width) best_width = w, best = {d, std::move(layout), std::move(c), 0, ""};
-      if (best.clearance.full_turn) break;
+  for (const double span : {3.5, 5.0})
+    for (const LinkDesign& route : {cranked, straight}) {
+      const auto starts = separated(route, span);
+      for (std::size_t k = 0; k < 2 && k < starts.size() && tried_ < o_.max_designs; ++k) {
+        const auto [d, s] = descend(starts[k].second, span, o_.designs_per_descent);
+        if (!std::isfinite(s.shortfall)) continue;
+        LinkLayout layout = link_layout(build_, sizes_, d);
+        LinkClearance c = link_clearance(linkage_, layout, o_.clearance);
+        const double w = c.full_turn ? 4 * M_PI : widest(c);
+        if (w > best_width) best_width = w, best = {d, std::move(layout), std::move(c), 0, ""};
+        if (best.clearance.full_turn) {
+          best.designs_tried = tried_;
+          return best;
+        }
+      }
     }
-    if (best.clearance.full_turn) break;
-  }
   best.designs_tried = tried_;
-  if (!best.clearance.full_turn) best.reason = reason_of(best.clearance);
+  best.reason = reason_of(best.clearance);
   return best;
 }
 

@@ -47,7 +47,7 @@ TEST(LinkDesignSearch, TheLinkDesignCardsLinkageTurnsFully) {
 TEST(LinkDesignSearch, FiftyRandomLinkagesTurnFullyOrSayWhy) {
   test::RandomGeometry rnd(2026);
   LinkDesignSearchOptions o;
-  o.max_designs = 120;
+  o.max_designs = 400;
   int full = 0, done = 0;
   while (done < 50) {
     const double alpha = rnd.uniform(15, 165) * kDeg, beta = rnd.uniform(15, 165) * kDeg;

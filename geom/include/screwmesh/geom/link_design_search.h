@@ -16,8 +16,8 @@ struct LinkDesignSearchOptions {
   double margin = 0.5;             // mm beyond the gap that the sampled measure asks for
   int samples = 96;                // input angles of the sampled measure, plus the flat poses'
   int rounds = 4;                  // passes over the design's variables
-  std::size_t max_designs = 800;   // designs measured before the search settles for the best found
-  int certified_candidates = 4;    // best sampled designs certified, the widest free range kept
+  std::size_t max_designs = 1600;         // designs measured before the search settles for the best found
+  std::size_t designs_per_descent = 200;  // of which one descent (of eight starts) may take
 };
 
 struct LinkDesignResult {

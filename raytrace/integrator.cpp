@@ -128,8 +128,8 @@ void Integrator::surface(const IntersectPacket<W>& camera, const PixelSampler* s
     s.opacity[i] = 1.0f;
     if (!s.hit[i]) continue;
     const Vec3f dir{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
-    const Vec3f ng = surface_at<W>(rh, i, dir, s);
-    key_light<W>(samplers[i].get(index, 1), dir, ng, i, s, shadow);
+    s.light_normal[i] = surface_at<W>(rh, i, dir, s);
+    key_light<W>(samplers[i].get(index * std::uint32_t(options_.shadow_samples), 1), dir, s.light_normal[i], i, s, shadow);
   }
 }
 
@@ -206,10 +206,30 @@ template <int W>
 void Integrator::shade_layer(Tracer<W>& tracer, const IntersectPacket<W>& camera,
                              const PixelSampler* samplers, std::uint32_t index, SurfaceLanes<W>& s,
                              float (*rgba)[4]) const {
-  OccludedPacket<W> shadow;
-  clear(shadow);
-  surface(camera, samplers, index, s, shadow);
-  if (options_.shadows) tracer.occluded(shadow, tracer.counts.shadow);
+  // The key light through shadow_samples directions of its cone (sampler dimension 1 at
+  // index · n + j): the first with the surface, the others on it; lit = unshadowed, averaged.
+  const int n = options_.shadow_samples;
+  float key_lit[W] = {}, spec_lit[W] = {};
+  for (int j = 0; j < n; ++j) {
+    OccludedPacket<W> shadow;
+    clear(shadow);
+    if (j == 0) {
+      surface(camera, samplers, index, s, shadow);
+    } else {
+      const RTCRayHitNt<W>& rh = camera.rayhit;
+      for (int i = 0; i < W; ++i)
+        if (s.hit[i])
+          key_light<W>(samplers[i].get(index * std::uint32_t(n) + std::uint32_t(j), 1),
+                       {rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]}, s.light_normal[i], i, s, shadow);
+    }
+    if (options_.shadows) tracer.occluded(shadow, tracer.counts.shadow);
+    for (int i = 0; i < W; ++i) {
+      if (!s.hit[i]) continue;
+      const float lit = shadow.valid[i] && shadow.ray.tfar[i] < 0 ? 0.0f : 1.0f;
+      key_lit[i] += s.key[i] * lit / float(n);
+      spec_lit[i] += s.specular[i] * lit / float(n);
+    }
+  }
   float sky_open[W];
   ambient(tracer, s, samplers, index, sky_open);
 
@@ -219,10 +239,9 @@ void Integrator::shade_layer(Tracer<W>& tracer, const IntersectPacket<W>& camera
       for (int c = 0; c < 4; ++c) rgba[i][c] = base ? base[c] : 0.0f;
       continue;
     }
-    const float lit = shadow.valid[i] && shadow.ray.tfar[i] < 0 ? 0.0f : 1.0f;
     const float sky = kOcclusionFloor + (1.0f - kOcclusionFloor) * sky_open[i];
-    const float diffuse = kAmbient * sky + kKey * s.key[i] * lit;
-    const float shine = kSpecular * s.specular[i] * lit;
+    const float diffuse = kAmbient * sky + kKey * key_lit[i];
+    const float shine = kSpecular * spec_lit[i];
     rgba[i][0] = s.albedo[i].x * diffuse + shine;
     rgba[i][1] = s.albedo[i].y * diffuse + shine;
     rgba[i][2] = s.albedo[i].z * diffuse + shine;

@@ -77,6 +77,7 @@ struct SurfaceLanes {
   Vec3f albedo[W];
   float key[W];       // cosine toward the sampled key-light direction, 0 when facing away
   float specular[W];  // Blinn-Phong lobe toward that direction
+  Vec3f light_normal[W];  // the normal the key light must face (surface_at)
   float opacity[W];   // of the surface hit (1 for tubes, opaque parts and misses)
   Vec3f beyond[W];    // just past the hit along the ray: where a ray through a see-through surface goes on
 };

@@ -30,6 +30,7 @@ void validate(const RenderOptions& o) {
   need(o.height >= 1 && o.height <= 32768, "height", "must be in [1, 32768] pixels");
   need(o.samples_per_pixel >= 1 && o.samples_per_pixel <= 4096, "samples", "must be in [1, 4096]");
   need(o.ao_samples >= 0 && o.ao_samples <= 256, "ao_samples", "must be in [0, 256]");
+  need(o.shadow_samples >= 1 && o.shadow_samples <= 256, "shadow_samples", "must be in [1, 256]");
   need(o.threads >= 0, "threads", "must be >= 0");
   need(std::isfinite(o.ao_radius) && o.ao_radius > 0, "ao_radius", "must be > 0");
   need(std::isfinite(o.light_radius_deg) && o.light_radius_deg >= 0 && o.light_radius_deg < 80,

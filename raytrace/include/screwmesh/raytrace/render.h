@@ -24,11 +24,15 @@ struct RenderOptions {
   Background background = Background::white;
 
   bool shadows = true;               // shadow rays toward the key light
+  // Shadow rays (light directions) per camera sample. 4 (16 a pixel at 4 samples) keeps the
+  // soft shadows' penumbra smooth: its grain (tests/raytrace/test_shading_noise.cpp) falls from
+  // 6.4 levels with 1 to 2.1.
+  int shadow_samples = 4;
   double light_radius_deg = 6.0;     // angular radius of the key light: soft shadow edges
   // Direction toward the key light in camera coordinates (right, up, toward the eye): upper
   // left, in front, so that every view is lit alike.
   Vec3 light_direction = Vec3(-0.5, 0.7, 0.6);
-  int ao_samples = 2;                // ambient-occlusion rays per camera sample; 0: none
+  int ao_samples = 4;                // ambient-occlusion rays per camera sample; 0: none (4: grain 1.1 → 0.7 levels against 2)
   double ao_radius = 0.06;           // occlusion distance, fraction of the scene's diagonal
 
   bool silhouettes = true;           // outlines where an object ends or overlaps another

@@ -7,6 +7,7 @@
 
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/core/short_number.h"
+#include "screwmesh/geom/common_normal.h"
 
 namespace screwmesh::geom {
 namespace {
@@ -195,6 +196,25 @@ double widest(const LinkClearance& c) {
   return w;
 }
 
+// The geometric cause where there is one: at a flat pose (θ1 = 0 or π) the feet line up
+// (LINK-DESIGN.md), and two opposite joint axes nearer than two bosses leave their bosses room
+// only at long offsets along the axes. A nearly folded linkage (a ≈ b, α ≈ β) does that.
+std::string flat_pose_cause(const BennettLinkage& l, const LinkSizes& z, double gap) {
+  std::string why;
+  for (const double flat : {0.0, M_PI}) {
+    const auto axes = l.at(flat).axes;
+    for (const int k : {0, 1}) {
+      const double d = std::abs(common_normal(axes[k], axes[k + 2], 1e-9).angle.du);
+      const double room = 2 * z.boss_radius + gap;
+      if (d < room)
+        why += (why.empty() ? "" : "; ") + std::string("at the flat pose θ1 = ") + core::short_number(flat / kDeg) +
+               " deg joint axes " + std::to_string(k + 1) + " and " + std::to_string(k + 3) + " pass within " +
+               core::short_number(d) + " mm, less than two bosses need side by side (" + core::short_number(room) + " mm)";
+    }
+  }
+  return why;
+}
+
 std::string reason_of(const LinkClearance& c) {
   std::string why;
   for (std::size_t k = 0; k < c.blocking_links.size(); ++k) {
@@ -231,6 +251,8 @@ LinkDesignResult Search::run() {
     }
   best.designs_tried = tried_;
   best.reason = reason_of(best.clearance);
+  const std::string cause = flat_pose_cause(linkage_, sizes_, o_.clearance.gap);
+  if (!cause.empty()) best.reason = cause + "; so " + best.reason;
   return best;
 }
 

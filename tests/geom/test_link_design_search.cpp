@@ -73,7 +73,7 @@ TEST(LinkDesignSearch, FiftyRandomLinkagesTurnFullyOrSayWhy) {
     }
   }
   std::printf("full turns: %d of 50\n", full);
-  EXPECT_GE(full, 18);  // 21 measured at this budget
+  EXPECT_GE(full, 36);  // 40 measured at this budget
 }
 
 }  // namespace

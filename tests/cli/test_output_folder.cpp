@@ -278,8 +278,10 @@ INSTANTIATE_TEST_SUITE_P(Formats, FileSizeLimit, ::testing::Values("stl", "stl-a
                          });
 
 TEST_F(OutputFolder, FileSizeLimitOnAFigureFailsTheRun) {
+  // 1600 × 1200: a PNG of some 45 KB, over the 16 KB limit (at 400 × 300 it is 6 KB, and the run
+  // would fail later, on report.html's 640 KB three.js bundle)
   const auto r = run(q(write("s.json", small_spec(R"("stl")",
-                                                  R"([{"name": "f", "preset": "parts", "width": 400, "height": 300}])"))),
+                                                  R"([{"name": "f", "preset": "parts", "width": 1600, "height": 1200}])"))),
                      dir / "out", "ulimit -f 16;");
   expect_fault(r, 1, (dir / "out" / "figures" / "f.png").string());
   EXPECT_FALSE(fs::exists(dir / "out"));

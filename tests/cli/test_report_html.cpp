@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "cli_runner.h"
+#include "output_folder_fixture.h"
 #include "report_html.h"
 #include "scratch_dir.h"
 #include "simple_meshes.h"
@@ -167,8 +168,11 @@ TEST_F(WriteReport, WithoutTheBundleThePageSaysThereIsNo3DView) {
 
 // The run writes the page from the same values as report.json: its cells hold report.json's.
 TEST_F(WriteReport, TheRunsPageHoldsItsReportJson) {
-  const auto r = run_cli("run '" SCREWMESH_SOURCE_DIR "/samples/run_two_screw_cylindroid.json' --out '" +
-                         (dir / "out").string() + "'");
+  // samples/run_two_screw_cylindroid.json's task, with no figure (the browser test runs the sample)
+  json spec = json::parse(slurp(fs::path(SCREWMESH_SOURCE_DIR) / "samples" / "run_two_screw_cylindroid.json"));
+  spec["figures"] = json::array();
+  std::ofstream(dir / "spec.json") << spec.dump();
+  const auto r = run_cli("run '" + (dir / "spec.json").string() + "' --out '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json report = json::parse(slurp(dir / "out" / "report.json"));
   const auto shown = cells(slurp(dir / "out" / "report.html"));
@@ -178,6 +182,22 @@ TEST_F(WriteReport, TheRunsPageHoldsItsReportJson) {
     EXPECT_EQ(v.is_string() ? json(text).dump() : json::parse(text).dump(), v.dump()) << ptr;
   }
   EXPECT_TRUE(fs::exists(dir / "out" / "report-assets" / "three-viewer.js")) << "scripts/setup makes the bundle";
+}
+
+// The report is written like every file of the run: a write of it that fails (here the 640 KB
+// bundle over a 100 KB file size limit, after every mesh and figure was written) fails the run,
+// naming the file, and leaves no DIR; with the bundle elsewhere (SCREWMESH_REPORT_BUNDLE) the
+// same run writes the page without the 3D view.
+class ReportInTheRun : public OutputFolderTest {};
+
+TEST_F(ReportInTheRun, AFailedWriteOfTheReportFailsTheRunAndLeavesNothing) {
+  const fs::path spec = write("s.json", small_spec(R"("stl")"));
+  expect_fault(run(q(spec), dir / "out", "ulimit -f 100;"), 1, (dir / "out" / "report-assets" / "three-viewer.js").string());
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const auto r = run(q(spec), dir / "out", "ulimit -f 100; SCREWMESH_REPORT_BUNDLE=/nonexistent/three-viewer.js");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(dir / "out" / "report.html").find("id=\"no-view\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out" / "report-assets" / "three-viewer.js"));
 }
 
 }  // namespace

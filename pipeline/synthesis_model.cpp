@@ -88,6 +88,19 @@ AssemblyReport clearance_report(const geom::LinkDesignResult& found) {
   return r;
 }
 
+// The links' sizes, a refusal naming the spec's option: the clearances by their names, the
+// sizes of bosses, pins and bars (made from the links' lengths) by the model's scale.
+geom::LinkSizes sized_links(const std::array<geom::Line, 4>& axes, const geom::LinkSizeOptions& so) {
+  try {
+    return geom::size_links(geom::link_lengths(axes), so);
+  } catch (const core::InputError& e) {
+    if (e.field_path == "clearance") throw core::InputError("clearance_mm", e.reason);
+    if (e.field_path == "axial_clearance") throw core::InputError("axial_clearance_mm", e.reason);
+    if (e.field_path.rfind("joint_axes", 0) == 0) throw core::InputError("task", e.reason);
+    throw core::InputError("scale_mm", "links too small to print: " + e.field_path + ": " + e.reason);
+  }
+}
+
 // The links that collide at input angle θ (radians from the build pose) as a message.
 std::string colliding_at(const mesh::BennettLinkParts& links, const geom::BennettLinkage& linkage, double theta) {
   const auto hits = mesh::colliding_links(mesh::posed_links(links, linkage.at(linkage.reference_angle + theta).axes));
@@ -235,7 +248,7 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
         geom::LinkSizeOptions so;
         so.clearance = options.clearance_mm;
         so.axial_clearance = options.axial_clearance_mm;
-        const geom::LinkSizes sizes = geom::size_links(geom::link_lengths(pose.axes), so);
+        const geom::LinkSizes sizes = sized_links(pose.axes, so);
         geom::LinkDesignSearchOptions search;
         search.clearance.gap = options.clearance_mm;
         const geom::LinkDesignResult found = geom::search_link_design(l.linkage, sizes, search);

@@ -6,8 +6,10 @@
 #include <string>
 
 #include "screwmesh/core/input_error.h"
+#include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/line.h"
 #include "screwmesh/pipeline/build_model.h"
+#include "screwmesh/pipeline/job.h"
 
 namespace screwmesh::pipeline {
 namespace {
@@ -119,6 +121,39 @@ TEST(BuildModel, TheDefaultLinkageTurnsFullyWithTheClearance) {
     EXPECT_TRUE(m.report.assembly->full_turn) << clearance << ": " << m.report.assembly->why_not_full_turn;
     EXPECT_GE(m.report.assembly->min_clearance_mm, clearance);
     EXPECT_EQ(m.motion->theta_deg.back() - m.motion->theta_deg.front(), 360.0);
+  }
+}
+
+// A nearly folded linkage (a ≈ b, α ≈ β: opposite axes meet at the flat poses) turns only part
+// of the way: its report says why; the assembly is built in its widest free range; at an angle
+// outside its free ranges the assembly is refused, naming the links that meet.
+TEST(BuildModel, AnAssemblyWhoseLinksMeetIsRefused) {
+  const double alpha = 80 * kDeg, beta = 85 * kDeg;
+  const geom::BennettLinkage l = geom::BennettLinkage::from_parameters(3, alpha, 3 * std::sin(beta) / std::sin(alpha), beta);
+  const PositionsTask task{{l.at(0.3).coupler, l.at(1.0).coupler, l.at(1.8).coupler}};
+  ModelOptions o = coarse({"assembly"});
+  const Model m = build_model(task, o);
+  ASSERT_TRUE(m.report.assembly.has_value());
+  const AssemblyReport& a = *m.report.assembly;
+  ASSERT_FALSE(a.full_turn);
+  EXPECT_NE(a.why_not_full_turn.find("flat pose"), std::string::npos) << a.why_not_full_turn;
+  ASSERT_FALSE(a.collision_free_ranges_deg.empty());
+  // An angle in no free range (the ranges are sorted, the gap before the first is blocked).
+  double blocked = NAN;
+  for (double deg = 0; deg < 360 && std::isnan(blocked); deg += 1) {
+    bool free = false;
+    for (const auto& r : a.collision_free_ranges_deg)
+      for (const double turn : {-360.0, 0.0, 360.0}) free |= deg + turn >= r[0] - 1 && deg + turn <= r[1] + 1;
+    if (!free) blocked = deg;
+  }
+  ASSERT_FALSE(std::isnan(blocked));
+  o.assembly_angle_deg = blocked;
+  try {
+    build_model(task, o);
+    ADD_FAILURE() << "no refusal at " << blocked;
+  } catch (const InvalidMeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("link-"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("interpenetrate"), std::string::npos) << e.what();
   }
 }
 

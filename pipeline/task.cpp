@@ -7,8 +7,8 @@ const std::vector<TaskKind>& task_kinds() {
                                                            "assembly",   "print",       "clearance-coupon"};
   static const std::vector<std::string_view> kCylindroid = {"cylindroid", "cylindroid-strings", "clearance-coupon"};
   static const std::vector<TaskKind> kinds = {
-      {"positions", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly"}},
-      {"relative_screws", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly"}},
+      {"positions", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly", "print", "clearance-coupon"}},
+      {"relative_screws", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly", "print", "clearance-coupon"}},
       {"line_displacement", kCylindroid, {"cylindroid", "cylindroid-strings"}},
       {"screws", kCylindroid, {"cylindroid", "cylindroid-strings"}},
   };

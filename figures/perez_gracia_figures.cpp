@@ -93,8 +93,8 @@ void add_principal_axes(Figure& f, const geom::TwoScrewCylindroid& c, double hal
                         const FigurePalette& palette, double radius) {
   f.lines.push_back(through(c.centre(), c.max_axis_direction(), half, palette.axis_max, radius, kMaxAxis));
   f.lines.push_back(through(c.centre(), c.min_axis_direction(), half, palette.axis_min, radius, kMinAxis));
-  f.legend.push_back({"principal axis, largest pitch", palette.axis_max});
-  f.legend.push_back({"principal axis, smallest pitch", palette.axis_min});
+  f.legend.push_back({std::string("principal ") + kMaxAxis, palette.axis_max});
+  f.legend.push_back({std::string("principal ") + kMinAxis, palette.axis_min});
 }
 
 void add_surface(Figure& f, core::TriangleMesh surface, const FigurePalette& palette) {

@@ -95,8 +95,8 @@ raytrace::Figure ramahi_tokad_figure2(const geom::FiniteScrewCylindroid& c, core
                      palette.axis_max, bold, "℘<sub>max</sub>"});
   f.lines.push_back({{c.surface_point(central[1], ranges.t0), c.surface_point(central[1], ranges.t1)},
                      palette.axis_min, bold, "℘<sub>min</sub>"});
-  f.legend.push_back({"central generator, largest ℘", palette.axis_max});
-  f.legend.push_back({"central generator, smallest ℘", palette.axis_min});
+  f.legend.push_back({"central generator ℘<sub>max</sub>", palette.axis_max});
+  f.legend.push_back({"central generator ℘<sub>min</sub>", palette.axis_min});
   f.view = cylindroid_view(c.nodal_line().direction, c.direction(central[0]),
                            c.direction(central[1]));
   return f;

@@ -160,7 +160,7 @@ void place_legend(const Figure& f, const Footprint& fp, AnnotationLayout& out) {
     const double c = fp.covered(b);
     if (c < best - 1e-12) best = c, out.legend_box = b;
   }
-  if (best < std::numeric_limits<double>::infinity()) out.legend = f.legend;
+  if (best < std::numeric_limits<double>::infinity()) out.legend = f.legend, out.legend_cover = best;
 }
 
 // A label to place: its text, colour and the pixel points of its object it may stand beside,

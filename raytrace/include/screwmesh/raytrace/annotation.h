@@ -70,6 +70,7 @@ struct AnnotationLayout {
   std::vector<PlacedLabel> labels;
   std::vector<LegendEntry> legend;         // as drawn, in order
   PixelBox legend_box;                     // empty (zero size) without a legend
+  double legend_cover = 0;                 // the fraction of legend_box the drawing covers
   std::vector<std::string> unplaced;
   std::string font;
 };

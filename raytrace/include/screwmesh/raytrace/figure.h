@@ -44,7 +44,9 @@ struct Figure {
   FigureFormat format = FigureFormat::png;
 };
 
-// The camera that frames the figure's geometry from its view.
+// The camera that frames the figure's geometry from its view, and leaves its legend a strip of
+// its own on the right when it would cover any of the drawing (0.5 % of its box): the camera it
+// renders with.
 Camera frame_figure(const Figure& figure);
 // One camera for all frames of a sequence: framed on the union of their geometry, from the
 // first frame's view, projection, margin and size.

@@ -98,22 +98,6 @@ Rendered render_layers(const Figure& figure, RenderStats* stats) {
 
 }  // namespace
 
-const std::vector<std::string>& figure_format_names() {
-  static const std::vector<std::string> names = {"png", "pdf", "svg"};
-  return names;
-}
-
-FigureFormat figure_format(const std::string& name) {
-  if (name == "png") return FigureFormat::png;
-  if (name == "pdf") return FigureFormat::pdf;
-  if (name == "svg") return FigureFormat::svg;
-  throw core::InputError("format", "\"" + name + "\" is not one of png, pdf, svg");
-}
-
-std::string figure_extension(FigureFormat format) {
-  return "." + figure_format_names()[std::size_t(format)];
-}
-
 Camera frame_figure(const Figure& figure) {
   const std::vector<Vec3> points = framing_points(figure);
   return framed_beside_legend(figure, points);

@@ -12,6 +12,7 @@ set(fuzz_sources
   ${PROJECT_SOURCE_DIR}/cli/json_io.cpp
   ${PROJECT_SOURCE_DIR}/cli/json_command.cpp
   ${PROJECT_SOURCE_DIR}/cli/run_spec.cpp
+  ${PROJECT_SOURCE_DIR}/cli/figure_page_spec.cpp
   ${PROJECT_SOURCE_DIR}/cli/cmd_screw.cpp
   ${PROJECT_SOURCE_DIR}/cli/cmd_cylindroid.cpp
   ${PROJECT_SOURCE_DIR}/cli/cylindroid_of_line_displacement.cpp
@@ -20,7 +21,8 @@ set(fuzz_sources
   ${PROJECT_SOURCE_DIR}/cli/read_task.cpp
   ${PROJECT_SOURCE_DIR}/pipeline/task.cpp
   ${PROJECT_SOURCE_DIR}/export/mesh_format.cpp
-  ${PROJECT_SOURCE_DIR}/raytrace/camera.cpp)
+  ${PROJECT_SOURCE_DIR}/raytrace/camera.cpp
+  ${PROJECT_SOURCE_DIR}/raytrace/figure_format.cpp)
 file(GLOB geom_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/geom/*.cpp)
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(fuzz_exe ${CMAKE_BINARY_DIR}/bin/fuzz_json_inputs)

@@ -47,9 +47,9 @@ Figure bench_figure(int width, int height) {
   f.parts.push_back({"cylindroid", ruled_surface(2, 1, 200, 400), Vec3(0.85, 0.55, 0.2)});
   f.parts.push_back({"sphere", test::sphere_mesh(Vec3(-3, 0, 0), 0.8, 120, 240), Vec3(0.6, 0.6, 0.6)});
   f.parts.push_back({"box", test::box_mesh(Vec3(2.5, -1, -1), Vec3(3.5, 1, 0.5)), Vec3(0.3, 0.5, 0.8)});
-  f.lines.push_back({{Vec3(0, 0, -1.6), Vec3(0, 0, 1.6)}, Vec3(0.1, 0.1, 0.1), 0});
-  f.lines.push_back({{Vec3(-2.5, 0, 0), Vec3(2.5, 0, 0)}, Vec3(0.8, 0.1, 0.1), 0});
-  f.lines.push_back({{Vec3(0, -2.5, 0), Vec3(0, 2.5, 0)}, Vec3(0.1, 0.6, 0.1), 0});
+  f.lines.push_back({{Vec3(0, 0, -1.6), Vec3(0, 0, 1.6)}, Vec3(0.1, 0.1, 0.1), 0, {}});
+  f.lines.push_back({{Vec3(-2.5, 0, 0), Vec3(2.5, 0, 0)}, Vec3(0.8, 0.1, 0.1), 0, {}});
+  f.lines.push_back({{Vec3(0, -2.5, 0), Vec3(0, 2.5, 0)}, Vec3(0.1, 0.6, 0.1), 0, {}});
   f.options.width = width;
   f.options.height = height;
   f.options.samples_per_pixel = 4;

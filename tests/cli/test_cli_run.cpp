@@ -112,7 +112,7 @@ TEST_F(CliRun, DefaultSampleSpecIsValid) {
     kinds.insert(part.substr(0, part.find('-')));
     formats.insert(o["format"].get<std::string>());
   }
-  EXPECT_EQ(kinds, (std::set<std::string>{"assembly", "cylindroid", "link", "motion", "tetrahedron"}));
+  EXPECT_EQ(kinds, (std::set<std::string>{"assembly", "clearance", "cylindroid", "link", "motion", "print", "tetrahedron"}));
   EXPECT_EQ(formats, (std::set<std::string>{"stl", "3mf", "glb", "obj"}));
   EXPECT_EQ(manifest["figures"].size(), 4u);
   for (const auto& f : manifest["figures"])

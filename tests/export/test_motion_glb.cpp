@@ -149,7 +149,9 @@ TEST_F(MotionGlb, EveryChannelKeysThePosesOverTheSameTimesWithoutASignFlip) {
       EXPECT_GT(q.dot(p), 0.0) << parts[i].name << " key " << k;  // no flip: interpolation turns 1°, not 359°
     }
     // The cube's full turn ends on the other sign of its first quaternion: the sign was carried.
-    if (i == 0) EXPECT_NEAR(v[4 * (times.size() - 1) + 3], -v[3], 1e-6);
+    if (i == 0) {
+      EXPECT_NEAR(v[4 * (times.size() - 1) + 3], -v[3], 1e-6);
+    }
   }
 }
 

@@ -52,7 +52,9 @@ TEST(ConvexDistance, BoundsHoldOnRandomParts) {
     const ConvexPart p = part(), q = part();
     const ConvexDistance d = convex_distance(p, q, 1e-6);
     ASSERT_LE(d.lower, d.upper + 1e-12) << k;
-    if (d.upper > 0) ASSERT_LE(d.upper - d.lower, 1e-5) << k;
+    if (d.upper > 0) {
+      ASSERT_LE(d.upper - d.lower, 1e-5) << k;
+    }
     // No two points of the parts are nearer than the lower bound.
     double least = INFINITY;
     for (int s = 0; s < 400; ++s) least = std::min(least, (point_in(p, rnd) - point_in(q, rnd)).norm());

@@ -7,6 +7,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -108,20 +109,21 @@ void BM_RenderOverTraversal(benchmark::State& state) {
   RenderOptions logged = f.options;
   logged.ray_log = &log;
   render(scene, camera, logged);
-  double render_s = 0, traverse_s = 0;
+  // The least time of each over the iterations, render and replay alternating: a shared
+  // machine only ever adds time, so the minima are the least disturbed measures of both.
+  double render_s = 1e30, traverse_s = 1e30;
   RenderStats stats;
   for (auto _ : state) {
     benchmark::DoNotOptimize(render(scene, camera, f.options, &stats));
-    render_s += stats.seconds;
-    const double t = replay(scene, log, f.options.threads);
-    traverse_s += t;
+    render_s = std::min(render_s, stats.seconds);
+    traverse_s = std::min(traverse_s, replay(scene, log, f.options.threads));
     state.SetIterationTime(stats.seconds);
   }
   state.counters["ratio"] = render_s / traverse_s;
-  state.counters["traversal Mrays/s"] = double(log.rays()) * double(state.iterations()) / traverse_s / 1e6;
-  state.counters["render Mrays/s"] = double(stats.rays()) * double(state.iterations()) / render_s / 1e6;
+  state.counters["traversal Mrays/s"] = double(log.rays()) / traverse_s / 1e6;
+  state.counters["render Mrays/s"] = double(stats.rays()) / render_s / 1e6;
 }
 BENCHMARK(BM_RenderOverTraversal)->Apply([](auto* b) { isa_args(b, 960, 540); })->UseManualTime()->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
+    ->Iterations(7);
 
 }  // namespace

@@ -13,5 +13,8 @@ screwmesh_module(raytrace)
 target_link_libraries(screwmesh_raytrace PUBLIC screwmesh_geom
   PRIVATE embree TBB::tbb PNG::PNG PkgConfig::PANGOCAIRO)
 # sqrt never sees a negative argument in the shading: without errno, GCC emits a bare sqrtss
-# instead of a compare and a call around every one.
-set_source_files_properties(integrator.cpp edges.cpp render.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# instead of a compare and a call around every one. Nothing here reads the floating-point
+# exception flags: without trapping math GCC may compute both sides of a select, which is what
+# turns the integrator's loops over packet lanes into vector code. Neither changes a value.
+set_source_files_properties(integrator.cpp edges.cpp render.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math")

@@ -37,8 +37,10 @@ std::string_view trimmed(std::string_view s) {
   return s;
 }
 
-// Refuses an "isa=" this CPU cannot execute or Embree does not know.
-void check_isa(const std::string& config, const std::string& source) {
+// Refuses an "isa=" this CPU cannot execute or Embree does not know; returns the last one
+// given ("" for none).
+std::string check_isa(const std::string& config, const std::string& source) {
+  std::string pinned;
   std::string_view rest = config;
   while (!rest.empty()) {
     const std::size_t comma = rest.find(',');
@@ -51,7 +53,17 @@ void check_isa(const std::string& config, const std::string& source) {
       throw core::InputError(source, "isa \"" + isa + "\" is not one of sse2, sse4.2, avx, avx2, avx512");
     if (!cpu_executes(isa))
       throw core::InputError(source, "isa " + isa + ": this CPU does not execute it");
+    pinned = isa;
   }
+  return pinned;
+}
+
+// The instruction set of a device not pinned to one: Embree takes the widest it has that the
+// CPU executes, and the native packet width tells them apart but for 8 (AVX or AVX2).
+std::string widest_isa(int packet_width) {
+  if (packet_width == 16) return "avx512";
+  if (packet_width == 8) return cpu_executes("avx2") ? "avx2" : "avx";
+  return cpu_executes("sse4.2") ? "sse4.2" : "sse2";
 }
 
 int native_packet_width(RTCDevice d) {
@@ -67,7 +79,7 @@ Device::Impl::~Impl() {
 }
 
 Device::Device(const std::string& config, const std::string& source) {
-  check_isa(config, source);
+  const std::string pinned = check_isa(config, source);
   auto impl = std::make_shared<Impl>();
   impl->config = config.empty() ? "verbose=0" : "verbose=0," + config;
   impl->handle = rtcNewDevice(impl->config.c_str());
@@ -75,6 +87,7 @@ Device::Device(const std::string& config, const std::string& source) {
     throw core::InputError(source, "Embree refused the configuration \"" + config + "\" (error " +
                                        std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   impl->packet_width = native_packet_width(impl->handle);
+  impl->isa = pinned == "avx512skx" ? "avx512" : pinned.empty() ? widest_isa(impl->packet_width) : pinned;
   impl_ = std::move(impl);
 }
 
@@ -88,6 +101,7 @@ const Device& Device::process() {
 
 int Device::packet_width() const { return impl_->packet_width; }
 const std::string& Device::config() const { return impl_->config; }
+const std::string& Device::isa() const { return impl_->isa; }
 
 std::vector<std::string> cpu_isas() {
   std::vector<std::string> out;

@@ -16,7 +16,6 @@ constexpr std::uint32_t kFirstTube = 0x40000000u;
 // sheet of surface: the pair straddles a silhouette.
 constexpr float kSilhouettePixels = 2.0f;
 
-inline float dot(Vec3f a, Vec3f b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Vec3f sub(Vec3f a, Vec3f b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline Vec3f unit(Vec3f a) {
   const float k = 1.0f / std::sqrt(dot(a, a));

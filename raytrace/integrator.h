@@ -4,18 +4,16 @@
 // colours; what is missed is the background.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "scene_data.h"
 #include "screwmesh/raytrace/camera.h"
 #include "screwmesh/raytrace/render.h"
 #include "screwmesh/raytrace/sampler.h"
+#include "lanes.h"
 #include "tracer.h"
 
 namespace screwmesh::raytrace {
-
-struct Vec3f {
-  float x, y, z;
-};
 
 // Where a ray meets triangle `prim` of an object: the point, the unit geometric normal (of the
 // triangle's winding) and Embree's barycentrics (p = (1 − u − v) v0 + u v1 + v v2). Embree
@@ -68,18 +66,18 @@ inline Vec3f corner_normal(const SceneObject& o, unsigned prim, float u, float v
           w * cn[2] + u * cn[5] + v * cn[8]};
 }
 
-// What the integrator knows of the surface each lane of a camera packet hit.
+// What the integrator knows of the surface each lane of a camera packet hit (zeros in the
+// lanes that hit nothing).
 template <int W>
 struct SurfaceLanes {
-  bool hit[W];
-  Vec3f position[W];  // lifted off the surface along the geometric normal
-  Vec3f normal[W];    // shading normal, facing the camera
-  Vec3f albedo[W];
-  float key[W];       // cosine toward the sampled key-light direction, 0 when facing away
-  float specular[W];  // Blinn-Phong lobe toward that direction
-  Vec3f light_normal[W];  // the normal the key light must face (surface_at)
-  float opacity[W];   // of the surface hit (1 for tubes, opaque parts and misses)
-  Vec3f beyond[W];    // just past the hit along the ray: where a ray through a see-through surface goes on
+  int hit[W];                 // 1 where the lane hit a surface
+  Vec3Lanes<W> position;      // lifted off the surface along the geometric normal
+  Vec3Lanes<W> normal;        // shading normal, facing the camera
+  Vec3Lanes<W> albedo;
+  Vec3Lanes<W> light_normal;  // the normal the key light must face (surface_at)
+  float key[W];               // cosine toward the sampled key-light direction, 0 when facing away
+  float opacity[W];           // of the surface hit (1 for tubes, opaque parts and misses)
+  Vec3Lanes<W> beyond;        // just past the hit along the ray: where a ray through a see-through surface goes on
 };
 
 class Integrator {
@@ -91,46 +89,72 @@ class Integrator {
   // see-through surface goes on behind it, up to kMaxLayers surfaces deep: each layer's colour
   // composited front to back over what lies behind (over the background where nothing does).
   template <int W>
-  void shade(Tracer<W>& tracer, const IntersectPacket<W>& camera, const PixelSampler* samplers,
+  void shade(Tracer<W>& tracer, const IntersectPacket<W>& camera, const BlockSamplers<W>& samplers,
              std::uint32_t index, float (*rgba)[4]) const;
 
   // The most surfaces a camera ray is shaded through; the last is taken as opaque.
   static constexpr int kMaxLayers = 8;
 
-  // The dimensions of the sampler this integrator uses: 0 the film position, 1 the light,
-  // 2 the occlusion rays.
-  static constexpr std::uint32_t kFilmDimension = 0;
+  // The dimensions of the sampler this integrator uses: the film position, the light, the
+  // occlusion rays.
+  static constexpr std::uint32_t kFilmDimension = 0, kLightDimension = 1, kOcclusionDimension = 2;
 
  private:
-  // The hit surfaces, and the shadow rays toward the key light in `shadow`.
+  // What shade() does, for every width; shade<W> is its entry compiled for W's instruction set
+  // (integrator.cpp), and the helpers below are inlined into it so that they are too.
   template <int W>
-  void surface(const IntersectPacket<W>& camera, const PixelSampler* samplers,
-               std::uint32_t index, SurfaceLanes<W>& s, OccludedPacket<W>& shadow) const;
+  [[gnu::always_inline]] inline void shade_packet(Tracer<W>& tracer, const IntersectPacket<W>& camera,
+                                                  const BlockSamplers<W>& samplers, std::uint32_t index,
+                                                  float (*rgba)[4]) const;
+  // The surfaces the valid lanes of `camera` hit into s (surface_at, lane by lane).
+  template <int W>
+  [[gnu::always_inline]] inline void surface(const IntersectPacket<W>& camera, SurfaceLanes<W>& s) const;
   // Lane i of the camera packet, which hit along `dir`: its albedo, shading normal and lifted
-  // position into s. Returns the normal the light must face as well: the geometric normal
-  // facing the camera, or for a tube its exact normal.
+  // position into s, and the normal the light must face: the geometric normal facing the
+  // camera, or for a tube its exact normal.
   template <int W>
-  Vec3f surface_at(const RTCRayHitNt<W>& rh, int i, Vec3f dir, SurfaceLanes<W>& s) const;
-  // Lane i's key light, from the light sample `ls`: a direction in the light's cone, the cosine
-  // (s.key) and specular lobe (s.specular) toward it, zero unless both the shading normal and
-  // `ng` face it, and the lane's ray in `shadow` when it lights the lane and shadows are on.
+  void surface_at(const RTCRayHitNt<W>& rh, int i, Vec3f dir, SurfaceLanes<W>& s) const;
+  // The key light of every lane from its light sample `index`: a direction in the light's cone,
+  // the cosine toward it (s.key), zero unless both the shading normal and the light normal face
+  // it; and the lane's ray in `shadow` when it lights the lane and shadows are on (every other
+  // lane off). All lanes at once.
   template <int W>
-  void key_light(Sample2 ls, Vec3f dir, Vec3f ng, int i, SurfaceLanes<W>& s,
-                 OccludedPacket<W>& shadow) const;
+  [[gnu::always_inline]] inline void key_light(const SampleLanes<W>& samples, std::uint32_t index,
+                                               SurfaceLanes<W>& s, OccludedPacket<W>& shadow) const;
+  // The Blinn-Phong lobe of every hit lane toward the key light's centre.
+  template <int W>
+  [[gnu::always_inline]] inline void highlight(const RTCRayHitNt<W>& rh, const SurfaceLanes<W>& s,
+                                               float* lobe) const;
   // One layer: the surfaces the valid lanes of `camera` hit (or the background), shaded, into
   // rgba; their opacity and where a ray through them goes on in s.
   template <int W>
-  void shade_layer(Tracer<W>& tracer, const IntersectPacket<W>& camera, const PixelSampler* samplers,
-                   std::uint32_t index, SurfaceLanes<W>& s, float (*rgba)[4]) const;
+  [[gnu::always_inline]] inline void shade_layer(Tracer<W>& tracer, const IntersectPacket<W>& camera,
+                   const BlockSamplers<W>& samplers, std::uint32_t index, SurfaceLanes<W>& s,
+                   float (*rgba)[4]) const;
   // The unoccluded fraction of the sky over each hit lane (1 without occlusion rays).
   template <int W>
-  void ambient(Tracer<W>& tracer, const SurfaceLanes<W>& s, const PixelSampler* samplers,
+  [[gnu::always_inline]] inline void ambient(Tracer<W>& tracer, const SurfaceLanes<W>& s, const SampleLanes<W>& samples,
                std::uint32_t index, float* unoccluded) const;
+
+  // shade<8> on an AVX device and on an AVX2 one.
+  void shade_avx(Tracer<8>& tracer, const IntersectPacket<8>& camera, const BlockSamplers<8>& samplers,
+                 std::uint32_t index, float (*rgba)[4]) const;
+  void shade_avx2(Tracer<8>& tracer, const IntersectPacket<8>& camera, const BlockSamplers<8>& samplers,
+                  std::uint32_t index, float (*rgba)[4]) const;
 
   const Scene::Impl& scene_;
   RenderOptions options_;
+  bool avx2_ = false;  // the device traces 8-wide packets in AVX2 (shade<8>)
+  // SampleLanes::turn of every sample index the render uses, made once: a packet of 4 lanes
+  // would spend as much on the step's unit_circle as on its lanes' directions. Up to
+  // kMaxTurns of them (extreme sample counts compute the rest).
+  static constexpr std::size_t kMaxTurns = 1 << 16;
+  std::vector<SampleTurn> turns_;
+  SampleTurn turn_at(std::uint32_t index) const {
+    return index < turns_.size() ? turns_[index] : SampleLanes<4>::turn(index);
+  }
   Vec3f light_, light_t1_, light_t2_;  // toward the key light, world; and a basis around it
-  float light_tan_;                    // tangent of the light's angular radius
+  float light_cap_;                    // 1 − cos of the light's angular radius
   float ao_distance_, epsilon_;
   float background_[4];
 };

@@ -65,14 +65,16 @@ struct RenderJob {
 
 // Lane i: a camera ray through sample `index` of its pixel; lanes off the image are inactive.
 template <int W>
-void fill_camera_packet(IntersectPacket<W>& p, const Camera& camera, const PixelSampler* samplers,
+void fill_camera_packet(IntersectPacket<W>& p, const Camera& camera, const SampleLanes<W>& film,
                         std::uint32_t index, int bx, int by, int width, int height) {
   const float sx = 2.0f / float(width), sy = 2.0f / float(height);
+  float u[W], v[W];
+  film.get(index, u, v);
+#pragma GCC ivdep
   for (int i = 0; i < W; ++i) {
     const int x = bx + PixelBlock<W>::x(i), y = by + PixelBlock<W>::y(i);
-    const Sample2 s = samplers[i].get(index, Integrator::kFilmDimension);
-    const CameraRay r = camera.ray((float(x) + s.u) * sx - 1.0f, 1.0f - (float(y) + s.v) * sy);
-    set_lane<W>(p, i, x < width && y < height, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
+    const CameraRay r = camera.ray((float(x) + u[i]) * sx - 1.0f, 1.0f - (float(y) + v[i]) * sy);
+    set_lane<W>(p, i, (x < width) & (y < height), r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
   }
 }
 
@@ -80,12 +82,14 @@ void fill_camera_packet(IntersectPacket<W>& p, const Camera& camera, const Pixel
 template <int W>
 void trace_block(const RenderJob& job, Tracer<W>& tracer, int bx, int by, TileFilm& film) {
   const RenderOptions& o = job.options;
-  PixelSampler samplers[W];
+  PixelSampler pixels[W];
   for (int i = 0; i < W; ++i)
-    samplers[i] = PixelSampler(o.seed, bx + PixelBlock<W>::x(i), by + PixelBlock<W>::y(i));
+    pixels[i] = PixelSampler(o.seed, bx + PixelBlock<W>::x(i), by + PixelBlock<W>::y(i));
+  const BlockSamplers<W> samplers(pixels, Integrator::kFilmDimension, Integrator::kLightDimension,
+                                  Integrator::kOcclusionDimension);
   for (int k = 0; k < o.samples_per_pixel; ++k) {
     IntersectPacket<W> p;
-    fill_camera_packet<W>(p, job.camera, samplers, std::uint32_t(k), bx, by, o.width, o.height);
+    fill_camera_packet<W>(p, job.camera, samplers.film, std::uint32_t(k), bx, by, o.width, o.height);
     tracer.intersect(p, true, tracer.counts.camera);
     float rgba[W][4];
     job.integrator.shade<W>(tracer, p, samplers, std::uint32_t(k), rgba);

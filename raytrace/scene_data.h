@@ -16,6 +16,7 @@ struct Device::Impl {
   RTCDevice handle = nullptr;
   std::string config;
   int packet_width = 4;
+  std::string isa;  // Device::isa()
   ~Impl();
 };
 

@@ -6,6 +6,7 @@
 #include <xmmintrin.h>
 #include <pmmintrin.h>
 
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -58,16 +59,27 @@ inline void set_inactive(RTCRayNt<W>& r, int i) {
   r.mask[i] = 0;
 }
 
-// Lane i of a closest-hit packet: the ray (o, d) over [0, ∞), no hit yet; or inactive.
+// a where the mask m is all ones, b where it is zero. Bitwise: GCC turns a row of ternaries on
+// one condition into a branch around the stores, which keeps a loop over lanes out of vector
+// registers.
+inline float select(std::uint32_t m, float a, float b) {
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & m) | (std::bit_cast<std::uint32_t>(b) & ~m));
+}
+
+// Lane i of a closest-hit packet: the ray (o, d) over [0, ∞), no hit yet; or inactive
+// (set_inactive's values), without a branch.
 template <int W>
 inline void set_lane(IntersectPacket<W>& p, int i, bool active, float ox, float oy, float oz,
                      float dx, float dy, float dz) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  const std::uint32_t m = 0u - std::uint32_t(active);
   RTCRayHitNt<W>& rh = p.rayhit;
-  p.valid[i] = active ? -1 : 0;
-  if (active)
-    set_ray<W>(rh.ray, i, ox, oy, oz, dx, dy, dz, std::numeric_limits<float>::infinity());
-  else
-    set_inactive<W>(rh.ray, i);
+  p.valid[i] = -int(active);
+  RTCRayNt<W>& r = rh.ray;
+  r.org_x[i] = select(m, ox, 0.0f), r.org_y[i] = select(m, oy, 0.0f), r.org_z[i] = select(m, oz, 0.0f);
+  r.dir_x[i] = select(m, dx, 0.0f), r.dir_y[i] = select(m, dy, 0.0f), r.dir_z[i] = select(m, dz, 1.0f);
+  r.tnear[i] = 0.0f, r.tfar[i] = select(m, inf, -inf), r.time[i] = 0.0f;
+  r.mask[i] = m, r.id[i] = unsigned(i), r.flags[i] = 0;
   rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
   for (int l = 0; l < RTC_MAX_INSTANCE_LEVEL_COUNT; ++l) rh.hit.instID[l][i] = RTC_INVALID_GEOMETRY_ID;
   rh.hit.Ng_x[i] = rh.hit.Ng_y[i] = rh.hit.Ng_z[i] = rh.hit.u[i] = rh.hit.v[i] = 0.0f;

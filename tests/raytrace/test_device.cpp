@@ -58,7 +58,17 @@ TEST(Device, EachPinnedIsaTracesItsNativeWidth) {
     const Device d("isa=" + isa);
     EXPECT_EQ(d.packet_width(), width_of(isa)) << isa;
     EXPECT_EQ(d.config(), "verbose=0,isa=" + isa);
+    EXPECT_EQ(d.isa(), isa);  // the shading's instruction set follows the pin
   }
+}
+
+// Unpinned, Embree takes the widest set the CPU has, and isa() names it.
+TEST(Device, UnpinnedDeviceNamesTheWidestIsa) {
+  const Device d("");
+  const std::string widest = proc_has("avx512") ? "avx512" : proc_has("avx2") ? "avx2"
+                             : proc_has("avx")  ? "avx"    : proc_has("sse4.2") ? "sse4.2" : "sse2";
+  EXPECT_EQ(d.isa(), widest);
+  EXPECT_EQ(d.packet_width(), width_of(widest == "sse2" ? "sse4.2" : widest));
 }
 
 TEST(Device, UnknownOrAbsentIsaIsRefusedNamingTheSource) {

@@ -4,8 +4,9 @@
 //
 // Why they agree: Embree only names the triangle a ray hits (its watertight test decides that
 // alike on every ISA but for rays through an edge, where either neighbour may be named); the
-// point, normals and barycentrics are measured by the integrator in the same SSE2 arithmetic
-// whatever Embree's ISA, and lines are triangle tubes rather than Embree's curves. A pixel can
+// point, normals and barycentrics are measured by the integrator, and the shading computed, in
+// the same IEEE operations in the same order at every width (SSE2, AVX or AVX-512 vectors, no
+// FMA: integrator.cpp), and lines are triangle tubes rather than Embree's curves. A pixel can
 // then differ only where a sample meets a shared edge: the mean difference bound, 0.25 of an
 // 8-bit level, allows about 1 pixel in 1000 to change fully; measured here: 0.
 #include <gtest/gtest.h>

@@ -28,6 +28,10 @@ class Device {
   int packet_width() const;
   // The whole configuration string Embree was given.
   const std::string& config() const;
+  // The instruction set Embree's kernels run in, one of sse2, sse4.2, avx, avx2, avx512: the
+  // one `isa=` names, else the widest this CPU executes (as Embree chooses). The renderer's
+  // shading runs in the same one.
+  const std::string& isa() const;
 
   struct Impl;  // the Embree handle (raytrace/scene_data.h)
   const Impl& impl() const { return *impl_; }

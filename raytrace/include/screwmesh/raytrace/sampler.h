@@ -20,21 +20,35 @@ struct Sample2 {
   float u, v;  // in [0, 1)
 };
 
+// One 2-D sequence of one pixel: its rotation hashed once (PixelSampler::stream), then each
+// point by two integer multiply-adds, which a packet's lanes compute side by side.
+struct SampleStream {
+  // R2's generators 1/φ₂ and 1/φ₂² (φ₂ the plastic number) in 32-bit fixed point.
+  static constexpr std::uint32_t kStepA = 3242174889u, kStepB = 2447445413u;
+  std::uint32_t a = 0, b = 0;  // the Cranley-Patterson rotation in 32-bit fixed point
+
+  // Point `index`, in [0, 1)².
+  Sample2 get(std::uint32_t index) const {
+    const std::uint32_t x = a + index * kStepA, y = b + index * kStepB;
+    constexpr float k = 1.0f / 16777216.0f;
+    // Through int32 (exact below 2²⁴): the conversion vector units have.
+    return {float(std::int32_t(x >> 8)) * k, float(std::int32_t(y >> 8)) * k};
+  }
+};
+
 class PixelSampler {
  public:
   PixelSampler() = default;
   PixelSampler(std::uint64_t seed, int x, int y)
       : key_(mix64(seed ^ mix64((std::uint64_t(std::uint32_t(y)) << 32) | std::uint32_t(x)))) {}
 
-  // Point `index` of the 2-D sequence `dimension`, in [0, 1)².
-  Sample2 get(std::uint32_t index, std::uint32_t dimension) const {
+  // The 2-D sequence `dimension`.
+  SampleStream stream(std::uint32_t dimension) const {
     const std::uint64_t r = mix64(key_ + dimension);
-    // R2 generators 1/φ₂ and 1/φ₂² (φ₂ the plastic number) in 32-bit fixed point.
-    const std::uint32_t a = std::uint32_t(r) + index * 3242174889u;
-    const std::uint32_t b = std::uint32_t(r >> 32) + index * 2447445413u;
-    constexpr float k = 1.0f / 16777216.0f;
-    return {float(a >> 8) * k, float(b >> 8) * k};
+    return {std::uint32_t(r), std::uint32_t(r >> 32)};
   }
+  // Point `index` of the 2-D sequence `dimension`, in [0, 1)².
+  Sample2 get(std::uint32_t index, std::uint32_t dimension) const { return stream(dimension).get(index); }
 
  private:
   std::uint64_t key_ = 0;

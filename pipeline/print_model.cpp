@@ -84,8 +84,10 @@ void add_print_parts(Model& m, const Task& task, const ModelOptions& options) {
       if (!m.motion) throw core::InputError("solids", "\"print\": the links collide at every pose");
       m.parts.push_back({kPrint, print_of(*m.motion), kPalette.links[1]});
     } else if (solid == kCoupon) {
+      // The coupon calibrates the radial clearance of the joints the links have: their axial gap.
       mesh::ClearanceCouponOptions o;
       o.chordal_error = options.chordal_error_mm;
+      o.axial_gap = options.axial_clearance_mm;
       m.parts.push_back({kCoupon, mesh::clearance_coupon(o).mesh, kPalette.links[3]});
     }
   }

@@ -7,6 +7,7 @@
 
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/line.h"
+#include "screwmesh/mesh/clearance_coupon.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/print_orientation.h"
 #include "screwmesh/pipeline/build_model.h"
@@ -109,6 +110,21 @@ TEST(PrintModel, CouponForEveryTaskPrintForSynthesisOnly) {
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, "solids");
   }
+}
+
+// The coupon's joints have the links' axial gap: its volume is that of the coupon built with
+// axial_gap = axial_clearance_mm (laid on the bed, which moves it rigidly), not the default's.
+TEST(PrintModel, CouponJointsHaveTheLinksAxialGap) {
+  const LineDisplacementTask line{{1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  ModelOptions o = with_solids({"clearance-coupon"});
+  o.axial_clearance_mm = 0.5;
+  const double volume = mesh::check_mesh(build_model(line, o).parts.at(0).mesh).volume;
+  mesh::ClearanceCouponOptions c;
+  c.chordal_error = o.chordal_error_mm;
+  c.axial_gap = 0.5;
+  EXPECT_NEAR(volume, mesh::check_mesh(mesh::clearance_coupon(c).mesh).volume, 1e-6 * volume);
+  c.axial_gap = 0;
+  EXPECT_GT(std::abs(volume - mesh::check_mesh(mesh::clearance_coupon(c).mesh).volume), 1e-3 * volume);
 }
 
 }  // namespace

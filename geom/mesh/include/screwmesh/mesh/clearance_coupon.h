@@ -13,7 +13,7 @@ struct ClearanceCouponOptions {
   std::vector<double> clearances = {0.15, 0.2, 0.25, 0.3, 0.4};  // radial, each in (0, 0.45]
   double pin_radius = 2.5;      // ≥ 1; the ring's outer radius is pin_radius + 5
   double bearing_length = 2.5;  // axial length of the cylindrical hole, ≥ 0.8
-  double axial_gap = 0;         // between the cones; ≤ 0: max(2 × clearance, 0.4), as the links'
+  double axial_gap = 0;         // between the cones; ≤ 0: max(2 × clearance, 0.4) (the run passes the links' axial_clearance_mm)
   double chordal_error = 0.05;  // of every circle
 };
 

@@ -184,7 +184,7 @@ std::string ReportTables::assembly_tables() {
   const std::string a = "/assembly";
   std::string out = key_values("assembly", "The assembly's motion (input angle from the build pose, position 1)", a,
                                {{"full_turn", "turns fully"}, {"why_not_full_turn", "why not a full turn"},
-                                {"certified", "certified between samples"},
+                                {"certified", "certified at every angle, not at samples"},
                                 {"min_clearance_mm", "least clearance between two links"},
                                 {"min_clearance_at/input_angle_deg", "… at the input angle"},
                                 {"min_clearance_at/links", "… between the links"},

@@ -67,7 +67,6 @@ AssemblyReport clearance_report(const geom::LinkDesignResult& found) {
   const geom::LinkClearance& c = found.clearance;
   AssemblyReport r;
   r.full_turn = c.full_turn;
-  r.certified = true;
   double widest = -1.0;
   for (const auto& f : c.free_ranges) {
     r.collision_free_ranges_deg.push_back({f[0] / kDeg, f[1] / kDeg});

@@ -98,7 +98,6 @@ TEST(BuildModel, AssemblyReportsItsSweepAndPose) {
   const Model m = build_model(tsai_roth(), o);
   ASSERT_TRUE(m.report.assembly.has_value());
   EXPECT_EQ(m.report.assembly->input_angle_deg, 200.0);
-  EXPECT_TRUE(m.report.assembly->certified);
   EXPECT_GE(m.report.assembly->min_clearance_mm, o.clearance_mm);
   EXPECT_EQ(m.report.assembly->joint_clearance_mm, o.clearance_mm);
   EXPECT_EQ(m.assembly.size(), 4u);

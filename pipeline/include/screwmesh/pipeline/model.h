@@ -22,7 +22,6 @@ namespace screwmesh::pipeline {
 // angles θ from the build pose (position 1), in degrees.
 struct AssemblyReport {
   bool full_turn = false;                                   // free over the whole cycle
-  bool certified = true;                                    // the ranges hold between samples too
   std::vector<std::array<double, 2>> collision_free_ranges_deg;
   double input_angle_deg = 0.0;                             // the pose of the assembly's files
   double min_clearance_mm = 0.0;         // least certified gap between two links over the ranges

@@ -84,8 +84,11 @@ template <int W>
 void EdgeDetector::tile(Tracer<W>& tracer, int x0, int y0, int x1, int y1, float* coverage) const {
   const int cw = x1 - x0 + 1, ch = y1 - y0 + 1, n = cw * ch;
   std::vector<Corner> corners(static_cast<std::size_t>(n));
-  for (int first = 0; first < n; first += W) {
-    IntersectPacket<W> p;
+  // Packet k + 1 is traced before packet k's corners are measured, their tables fetched
+  // meanwhile (prefetch_hits).
+  IntersectPacket<W> packets[2];
+  const auto trace = [&](int first) {
+    IntersectPacket<W>& p = packets[(first / W) % 2];
     for (int i = 0; i < W; ++i) {
       const int c = first + i;
       const int cx = x0 + (c < n ? c % cw : 0), cy = y0 + (c < n ? c / cw : 0);
@@ -94,6 +97,12 @@ void EdgeDetector::tile(Tracer<W>& tracer, int x0, int y0, int x1, int y1, float
       set_lane<W>(p, i, c < n, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
     }
     tracer.intersect(p, true, tracer.counts.camera);
+    prefetch_hits<W>(scene_, p);
+  };
+  trace(0);
+  for (int first = 0; first < n; first += W) {
+    if (first + W < n) trace(first + W);
+    const IntersectPacket<W>& p = packets[(first / W) % 2];
     for (int i = 0; i < W && first + i < n; ++i) corners[std::size_t(first + i)] = corner<W>(p.rayhit, i);
   }
   for (int y = y0; y < y1; ++y)

@@ -66,6 +66,23 @@ inline Vec3f corner_normal(const SceneObject& o, unsigned prim, float u, float v
           w * cn[2] + u * cn[5] + v * cn[8]};
 }
 
+// Asks for the tables measure_hit and corner_normal will read of the triangles the packet hit:
+// a hint, no effect on the picture. The renderer traces the next packet meanwhile.
+template <int W>
+void prefetch_hits(const Scene::Impl& scene, const IntersectPacket<W>& p) {
+  const RTCRayHitNt<W>& rh = p.rayhit;
+  for (int i = 0; i < W; ++i) {
+    if (!p.valid[i] || rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+    const SceneObject& o = scene.objects[rh.hit.geomID[i]];
+    const std::size_t prim = rh.hit.primID[i];
+    __builtin_prefetch(&o.planes[12 * prim]);
+    __builtin_prefetch(&o.planes[12 * prim + 11]);
+    if (o.is_tubes) continue;
+    __builtin_prefetch(&o.corner_normals[9 * prim]);
+    __builtin_prefetch(&o.corner_normals[9 * prim + 8]);
+  }
+}
+
 // What the integrator knows of the surface each lane of a camera packet hit (zeros in the
 // lanes that hit nothing).
 template <int W>

@@ -87,10 +87,19 @@ void trace_block(const RenderJob& job, Tracer<W>& tracer, int bx, int by, TileFi
     pixels[i] = PixelSampler(o.seed, bx + PixelBlock<W>::x(i), by + PixelBlock<W>::y(i));
   const BlockSamplers<W> samplers(pixels, Integrator::kFilmDimension, Integrator::kLightDimension,
                                   Integrator::kOcclusionDimension);
-  for (int k = 0; k < o.samples_per_pixel; ++k) {
-    IntersectPacket<W> p;
+  // Sample k + 1 is traced before sample k is shaded, its surfaces' tables fetched meanwhile:
+  // the shading then finds them in cache rather than waiting on memory a lane at a time.
+  IntersectPacket<W> packets[2];
+  const auto trace = [&](int k) {
+    IntersectPacket<W>& p = packets[k % 2];
     fill_camera_packet<W>(p, job.camera, samplers.film, std::uint32_t(k), bx, by, o.width, o.height);
     tracer.intersect(p, true, tracer.counts.camera);
+    prefetch_hits<W>(job.scene, p);
+  };
+  trace(0);
+  for (int k = 0; k < o.samples_per_pixel; ++k) {
+    if (k + 1 < o.samples_per_pixel) trace(k + 1);
+    const IntersectPacket<W>& p = packets[k % 2];
     float rgba[W][4];
     job.integrator.shade<W>(tracer, p, samplers, std::uint32_t(k), rgba);
     for (int i = 0; i < W; ++i)

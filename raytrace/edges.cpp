@@ -16,12 +16,6 @@ constexpr std::uint32_t kFirstTube = 0x40000000u;
 // sheet of surface: the pair straddles a silhouette.
 constexpr float kSilhouettePixels = 2.0f;
 
-inline Vec3f sub(Vec3f a, Vec3f b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3f unit(Vec3f a) {
-  const float k = 1.0f / std::sqrt(dot(a, a));
-  return {k * a.x, k * a.y, k * a.z};
-}
-
 }  // namespace
 
 EdgeDetector::EdgeDetector(const Scene::Impl& scene, const Camera& camera,
@@ -43,7 +37,7 @@ float EdgeDetector::discontinuity(const Corner& a, const Corner& b) const {
   if (a.id == kNothing) return 0.0f;
   if (silhouettes_) {
     const float pixel = pixel_constant_ + pixel_per_depth_ * std::max(a.depth, b.depth);
-    const Vec3f ab = sub(b.p, a.p);
+    const Vec3f ab = b.p - a.p;
     const float off = std::max(std::abs(dot(a.ng, ab)), std::abs(dot(b.ng, ab)));
     if (off > kSilhouettePixels * pixel) return 1.0f;
   }
@@ -67,14 +61,14 @@ EdgeDetector::Corner EdgeDetector::corner(const RTCRayHitNt<W>& rh, int i) const
   k.id = scene_.object_id(rh.hit.geomID[i], prim);
   k.p = hit.p;
   k.ng = hit.ng;
-  if (dot(k.ng, d) > 0) k.ng = {-k.ng.x, -k.ng.y, -k.ng.z};
+  if (dot(k.ng, d) > 0) k.ng = -k.ng;
   k.ns = k.ng;
   if (o.is_tubes) {
     k.p = on_tube(o, o.triangle_segment[prim], k.p, 0.0f, k.ng);
     k.ns = k.ng;
   } else {
-    k.ns = unit(corner_normal(o, prim, hit.u, hit.v));
-    if (dot(k.ns, k.ng) < 0) k.ns = {-k.ns.x, -k.ns.y, -k.ns.z};
+    k.ns = normalize(corner_normal(o, prim, hit.u, hit.v));
+    if (dot(k.ns, k.ng) < 0) k.ns = -k.ns;
   }
   k.depth = float((Vec3(k.p.x, k.p.y, k.p.z) - camera_.eye()).dot(camera_.forward()));
   return k;
@@ -84,27 +78,21 @@ template <int W>
 void EdgeDetector::tile(Tracer<W>& tracer, int x0, int y0, int x1, int y1, float* coverage) const {
   const int cw = x1 - x0 + 1, ch = y1 - y0 + 1, n = cw * ch;
   std::vector<Corner> corners(static_cast<std::size_t>(n));
-  // Packet k + 1 is traced before packet k's corners are measured, their tables fetched
-  // meanwhile (prefetch_hits).
-  IntersectPacket<W> packets[2];
-  const auto trace = [&](int first) {
-    IntersectPacket<W>& p = packets[(first / W) % 2];
-    for (int i = 0; i < W; ++i) {
-      const int c = first + i;
-      const int cx = x0 + (c < n ? c % cw : 0), cy = y0 + (c < n ? c / cw : 0);
-      const CameraRay r = camera_.ray(2.0f * float(cx) / float(width_) - 1.0f,
-                                      1.0f - 2.0f * float(cy) / float(height_));
-      set_lane<W>(p, i, c < n, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
-    }
-    tracer.intersect(p, true, tracer.counts.camera);
-    prefetch_hits<W>(scene_, p);
-  };
-  trace(0);
-  for (int first = 0; first < n; first += W) {
-    if (first + W < n) trace(first + W);
-    const IntersectPacket<W>& p = packets[(first / W) % 2];
-    for (int i = 0; i < W && first + i < n; ++i) corners[std::size_t(first + i)] = corner<W>(p.rayhit, i);
-  }
+  // Packet k + 1 is traced before packet k's corners are measured (trace_ahead).
+  trace_ahead<W>(
+      tracer, scene_, (n + W - 1) / W,
+      [&](int k, IntersectPacket<W>& p) {
+        for (int i = 0; i < W; ++i) {
+          const int c = k * W + i;
+          const int cx = x0 + (c < n ? c % cw : 0), cy = y0 + (c < n ? c / cw : 0);
+          const CameraRay r = camera_.ray(2.0f * float(cx) / float(width_) - 1.0f,
+                                          1.0f - 2.0f * float(cy) / float(height_));
+          set_lane<W>(p, i, c < n, r.ox, r.oy, r.oz, r.dx, r.dy, r.dz);
+        }
+      },
+      [&](int k, const IntersectPacket<W>& p) {
+        for (int i = 0; i < W && k * W + i < n; ++i) corners[std::size_t(k * W + i)] = corner<W>(p.rayhit, i);
+      });
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
       const Corner& c00 = corners[std::size_t((y - y0) * cw + (x - x0))];

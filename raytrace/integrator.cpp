@@ -50,7 +50,7 @@ inline void start_rays(OccludedPacket<W>& p, const Vec3Lanes<W>& from) {
 }
 
 // Lane i of a packet from start_rays: along d over [0, tfar] where `on`, else off (tfar = −∞,
-// which keeps it out where Embree splits a packet by tnear ≤ tfar, tracer.h).
+// which keeps it out where Embree splits a packet by tnear ≤ tfar, tracer.h's set_lane).
 template <int W>
 inline void aim(OccludedPacket<W>& p, int i, bool on, Vec3f d, float tfar) {
   RTCRayNt<W>& r = p.ray;
@@ -80,7 +80,7 @@ Integrator::Integrator(const Scene::Impl& scene, const Camera& camera,
   const std::size_t indices = std::size_t(options.samples_per_pixel) *
                               std::size_t(std::max(options.shadow_samples, options.ao_samples));
   if (indices <= kMaxTurns)
-    for (std::size_t k = 0; k < indices; ++k) turns_.push_back(SampleLanes<4>::turn(std::uint32_t(k)));
+    for (std::size_t k = 0; k < indices; ++k) turns_.push_back(SampleTurn::at(std::uint32_t(k)));
 }
 
 
@@ -158,7 +158,7 @@ void Integrator::highlight(const RTCRayHitNt<W>& rh, const SurfaceLanes<W>& s, f
   for (int i = 0; i < W; ++i) {
     // Blinn-Phong: (n · h)⁴⁸ for the half vector h = w / |w| as ((n · w)² / w · w)²⁴, with no
     // square root; zero where n · w < 0.
-    const Vec3f n = s.normal[i], w = axis + -Vec3f{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
+    const Vec3f n = s.normal[i], w = axis - Vec3f{rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]};
     const float nw = dot(n, w), cos2 = nw * nw / dot(w, w);
     lobe[i] = select(0u - std::uint32_t((s.hit[i] != 0) & (nw > 0)), shininess_lobe(cos2), 0.0f);
   }

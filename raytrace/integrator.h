@@ -4,6 +4,7 @@
 // colours; what is missed is the background.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "scene_data.h"
@@ -80,6 +81,25 @@ void prefetch_hits(const Scene::Impl& scene, const IntersectPacket<W>& p) {
     if (o.is_tubes) continue;
     __builtin_prefetch(&o.corner_normals[9 * prim]);
     __builtin_prefetch(&o.corner_normals[9 * prim + 8]);
+  }
+}
+
+// Packets 0 … count − 1 traced one ahead of their use: fill(k, p) aims packet k's lanes, and
+// use(k, p) runs once packet k + 1 is traced as well, so that the tables of what packet k hit
+// (prefetch_hits) arrive during a traversal rather than while the shading waits for them.
+template <int W, class Fill, class Use>
+void trace_ahead(Tracer<W>& tracer, const Scene::Impl& scene, int count, Fill fill, Use use) {
+  IntersectPacket<W> packets[2];
+  const auto trace = [&](int k) {
+    IntersectPacket<W>& p = packets[k % 2];
+    fill(k, p);
+    tracer.intersect(p, true, tracer.counts.camera);
+    prefetch_hits<W>(scene, p);
+  };
+  if (count > 0) trace(0);
+  for (int k = 0; k < count; ++k) {
+    if (k + 1 < count) trace(k + 1);
+    use(k, std::as_const(packets[k % 2]));
   }
 }
 
@@ -162,13 +182,13 @@ class Integrator {
   const Scene::Impl& scene_;
   RenderOptions options_;
   bool avx2_ = false;  // the device traces 8-wide packets in AVX2 (shade<8>)
-  // SampleLanes::turn of every sample index the render uses, made once: a packet of 4 lanes
+  // SampleTurn::at of every sample index the render uses, made once: a packet of 4 lanes
   // would spend as much on the step's unit_circle as on its lanes' directions. Up to
   // kMaxTurns of them (extreme sample counts compute the rest).
   static constexpr std::size_t kMaxTurns = 1 << 16;
   std::vector<SampleTurn> turns_;
   SampleTurn turn_at(std::uint32_t index) const {
-    return index < turns_.size() ? turns_[index] : SampleLanes<4>::turn(index);
+    return index < turns_.size() ? turns_[index] : SampleTurn::at(index);
   }
   Vec3f light_, light_t1_, light_t2_;  // toward the key light, world; and a basis around it
   float light_cap_;                    // 1 − cos of the light's angular radius

@@ -16,6 +16,7 @@ struct Vec3f {
 };
 
 inline Vec3f operator+(Vec3f a, Vec3f b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3f operator-(Vec3f a, Vec3f b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline Vec3f operator-(Vec3f a) { return {-a.x, -a.y, -a.z}; }
 inline Vec3f operator*(float s, Vec3f a) { return {s * a.x, s * a.y, s * a.z}; }
 inline float dot(Vec3f a, Vec3f b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
@@ -49,10 +50,18 @@ inline void unit_circle(float v, float& c, float& s) {
 }
 
 
-// What one sample index adds to every lane's rotation: the R2 steps, the second as a turn.
+// What one sample index adds to every lane's and every pixel's rotation: the R2 steps, the
+// second (index · 1/φ₂² of a turn) as a turn.
 struct SampleTurn {
   std::uint32_t step_a;
   float cos_step, sin_step;
+
+  static SampleTurn at(std::uint32_t index) {
+    SampleTurn t;
+    t.step_a = index * SampleStream::kStepA;
+    unit_circle(SampleStream::unit(index * SampleStream::kStepB), t.cos_step, t.sin_step);
+    return t;
+  }
 };
 
 // One sampler dimension in each of W lanes (a lane a pixel): the streams' rotations.
@@ -67,7 +76,7 @@ struct SampleLanes {
     for (int i = 0; i < W; ++i) {
       a[i] = streams[i].a, b[i] = streams[i].b;
       cos_b[i] = 1.0f, sin_b[i] = 0.0f;
-      if (turns) unit_circle(float(std::int32_t(b[i] >> 8)) * (1.0f / 16777216.0f), cos_b[i], sin_b[i]);
+      if (turns) unit_circle(SampleStream::unit(b[i]), cos_b[i], sin_b[i]);
     }
   }
 
@@ -79,20 +88,12 @@ struct SampleLanes {
     }
   }
 
-  // Point `index`'s step, the same in every lane and every pixel: index · 1/φ₂² of a turn for v.
-  static SampleTurn turn(std::uint32_t index) {
-    SampleTurn t;
-    t.step_a = index * SampleStream::kStepA;
-    unit_circle(float(std::int32_t((index * SampleStream::kStepB) >> 8)) * (1.0f / 16777216.0f),
-                t.cos_step, t.sin_step);
-    return t;
-  }
   // Lane i's point at `turn`: u, and v as the direction (c, s) = (cos 2πv, sin 2πv) — the
   // lane's turn turned on by the step's, six operations where unit_circle takes some thirty.
   // v's rounding to 2⁻²⁴ is left out, so (c, s) is v's turn to within 2π · 2⁻²³. Inline in
   // the caller's loop over lanes, which it leaves vectorisable.
   void get(int i, const SampleTurn& turn, float& u, float& c, float& s) const {
-    u = float(std::int32_t((a[i] + turn.step_a) >> 8)) * (1.0f / 16777216.0f);
+    u = SampleStream::unit(a[i] + turn.step_a);
     c = cos_b[i] * turn.cos_step - sin_b[i] * turn.sin_step;
     s = sin_b[i] * turn.cos_step + cos_b[i] * turn.sin_step;
   }

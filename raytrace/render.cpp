@@ -87,24 +87,18 @@ void trace_block(const RenderJob& job, Tracer<W>& tracer, int bx, int by, TileFi
     pixels[i] = PixelSampler(o.seed, bx + PixelBlock<W>::x(i), by + PixelBlock<W>::y(i));
   const BlockSamplers<W> samplers(pixels, Integrator::kFilmDimension, Integrator::kLightDimension,
                                   Integrator::kOcclusionDimension);
-  // Sample k + 1 is traced before sample k is shaded, its surfaces' tables fetched meanwhile:
-  // the shading then finds them in cache rather than waiting on memory a lane at a time.
-  IntersectPacket<W> packets[2];
-  const auto trace = [&](int k) {
-    IntersectPacket<W>& p = packets[k % 2];
-    fill_camera_packet<W>(p, job.camera, samplers.film, std::uint32_t(k), bx, by, o.width, o.height);
-    tracer.intersect(p, true, tracer.counts.camera);
-    prefetch_hits<W>(job.scene, p);
-  };
-  trace(0);
-  for (int k = 0; k < o.samples_per_pixel; ++k) {
-    if (k + 1 < o.samples_per_pixel) trace(k + 1);
-    const IntersectPacket<W>& p = packets[k % 2];
-    float rgba[W][4];
-    job.integrator.shade<W>(tracer, p, samplers, std::uint32_t(k), rgba);
-    for (int i = 0; i < W; ++i)
-      if (p.valid[i]) film.add(bx + PixelBlock<W>::x(i), by + PixelBlock<W>::y(i), rgba[i]);
-  }
+  // Sample k + 1 is traced before sample k is shaded (trace_ahead).
+  trace_ahead<W>(
+      tracer, job.scene, o.samples_per_pixel,
+      [&](int k, IntersectPacket<W>& p) {
+        fill_camera_packet<W>(p, job.camera, samplers.film, std::uint32_t(k), bx, by, o.width, o.height);
+      },
+      [&](int k, const IntersectPacket<W>& p) {
+        float rgba[W][4];
+        job.integrator.shade<W>(tracer, p, samplers, std::uint32_t(k), rgba);
+        for (int i = 0; i < W; ++i)
+          if (p.valid[i]) film.add(bx + PixelBlock<W>::x(i), by + PixelBlock<W>::y(i), rgba[i]);
+      });
 }
 
 // The tile [x0, x1) × [y0, y1) of the image: its pixel blocks traced and shaded, its lines

@@ -40,25 +40,6 @@ struct alignas(64) OccludedPacket {
   RTCRayNt<W> ray;
 };
 
-// Lane i: the ray (o, d) over [0, tfar].
-template <int W>
-inline void set_ray(RTCRayNt<W>& r, int i, float ox, float oy, float oz, float dx, float dy,
-                    float dz, float tfar) {
-  r.org_x[i] = ox, r.org_y[i] = oy, r.org_z[i] = oz;
-  r.dir_x[i] = dx, r.dir_y[i] = dy, r.dir_z[i] = dz;
-  r.tnear[i] = 0.0f, r.tfar[i] = tfar, r.time[i] = 0.0f;
-  r.mask[i] = 0xffffffffu, r.id[i] = unsigned(i), r.flags[i] = 0;
-}
-
-// Lane i inactive, and every field of it defined: where a packet is not native to the ISA,
-// Embree splits it by tnear ≤ tfar rather than by the mask, so a lane of garbage would be
-// traced (an assertion in bvh_intersector_hybrid on AVX2 machines). tfar = −∞ keeps it out.
-template <int W>
-inline void set_inactive(RTCRayNt<W>& r, int i) {
-  set_ray<W>(r, i, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, -std::numeric_limits<float>::infinity());
-  r.mask[i] = 0;
-}
-
 // a where the mask m is all ones, b where it is zero. Bitwise: GCC turns a row of ternaries on
 // one condition into a branch around the stores, which keeps a loop over lanes out of vector
 // registers.
@@ -66,8 +47,10 @@ inline float select(std::uint32_t m, float a, float b) {
   return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & m) | (std::bit_cast<std::uint32_t>(b) & ~m));
 }
 
-// Lane i of a closest-hit packet: the ray (o, d) over [0, ∞), no hit yet; or inactive
-// (set_inactive's values), without a branch.
+// Lane i of a closest-hit packet: the ray (o, d) over [0, ∞), no hit yet; or inactive, without
+// a branch. An inactive lane has every field defined and tfar = −∞: where a packet is not
+// native to the ISA, Embree splits it by tnear ≤ tfar rather than by the mask, so a lane of
+// garbage would be traced (an assertion in bvh_intersector_hybrid on AVX2 machines).
 template <int W>
 inline void set_lane(IntersectPacket<W>& p, int i, bool active, float ox, float oy, float oz,
                      float dx, float dy, float dz) {
@@ -83,12 +66,6 @@ inline void set_lane(IntersectPacket<W>& p, int i, bool active, float ox, float 
   rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
   for (int l = 0; l < RTC_MAX_INSTANCE_LEVEL_COUNT; ++l) rh.hit.instID[l][i] = RTC_INVALID_GEOMETRY_ID;
   rh.hit.Ng_x[i] = rh.hit.Ng_y[i] = rh.hit.Ng_z[i] = rh.hit.u[i] = rh.hit.v[i] = 0.0f;
-}
-
-// An any-hit packet with every lane inactive; set_ray and valid = −1 turn lanes on.
-template <int W>
-inline void clear(OccludedPacket<W>& p) {
-  for (int i = 0; i < W; ++i) p.valid[i] = 0, set_inactive<W>(p.ray, i);
 }
 
 // The W-wide Embree calls (RTCRayHitNt<W> has the layout of RTCRayHit4/8/16).

@@ -28,12 +28,11 @@ struct SampleStream {
   std::uint32_t a = 0, b = 0;  // the Cranley-Patterson rotation in 32-bit fixed point
 
   // Point `index`, in [0, 1)².
-  Sample2 get(std::uint32_t index) const {
-    const std::uint32_t x = a + index * kStepA, y = b + index * kStepB;
-    constexpr float k = 1.0f / 16777216.0f;
-    // Through int32 (exact below 2²⁴): the conversion vector units have.
-    return {float(std::int32_t(x >> 8)) * k, float(std::int32_t(y >> 8)) * k};
-  }
+  Sample2 get(std::uint32_t index) const { return {unit(a + index * kStepA), unit(b + index * kStepB)}; }
+
+  // A 32-bit fixed-point fraction of one as a float in [0, 1): its top 24 bits, through int32
+  // (exact below 2²⁴), the conversion vector units have.
+  static float unit(std::uint32_t x) { return float(std::int32_t(x >> 8)) * (1.0f / 16777216.0f); }
 };
 
 class PixelSampler {

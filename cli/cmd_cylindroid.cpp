@@ -1,4 +1,4 @@
-// screwmesh cylindroid: one subcommand, one input form per source of the cylindroid (CONTRACT.md).
+// screwmesh cylindroid: one subcommand, one input form per source of the cylindroid (docs/cli.md).
 // The dispatch is by the key that names the source; each form checks its own keys and writes its
 // own output.
 #include <array>

@@ -1,4 +1,4 @@
-// screwmesh screw: the finite screw of a rigid displacement (CONTRACT.md).
+// screwmesh screw: the finite screw of a rigid displacement (docs/cli.md).
 #include "json_command.h"
 #include "subcommands.h"
 

@@ -1,4 +1,4 @@
-// screwmesh synth: three-position synthesis of spatial RR dyads (CONTRACT.md; Perez Gracia ch. 5).
+// screwmesh synth: three-position synthesis of spatial RR dyads (docs/cli.md; Perez Gracia ch. 5).
 // Input {"positions": [transform ×3]} or {"relative_screws": [displacement ×2]}, with an optional
 // "description" string. Output the two dyads in the world frame (moving axis at position 1), and
 // the proof and context: the joint angles and residual per position, Modified Yu's coordinates and

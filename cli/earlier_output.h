@@ -1,6 +1,6 @@
 #pragma once
 // Earlier output: what a run may replace in its DIR. A run's own output is recognised by the
-// manifest.json it wrote (CONTRACT "The output folder"): the manifest must have the shape
+// manifest.json it wrote (docs/cli.md, "The output folder"): the manifest must have the shape
 // screwmesh writes, and every entry of the folder must be one the manifest accounts for; anything
 // else is a user's and is in the way.
 #include <filesystem>

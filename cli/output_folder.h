@@ -1,5 +1,5 @@
 #pragma once
-// OutputFolder: the folder `screwmesh run` writes, kept to CONTRACT "The output folder".
+// OutputFolder: the folder `screwmesh run` writes, kept to docs/cli.md, "The output folder".
 //
 // Construction makes DIR (and the parents it lacks), locks it (DirLock), finishes or undoes what
 // a killed run left there, refuses DIR (core::InputError, exit 2) unless it is empty or holds an

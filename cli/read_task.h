@@ -1,5 +1,5 @@
 #pragma once
-// The JSON forms of the pipeline's tasks (CONTRACT.md, docs/spec.md): each read from its value
+// The JSON forms of the pipeline's tasks (docs/cli.md, docs/spec.md): each read from its value
 // at `path`, with errors naming the JSON path of the first bad field.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// report.html (CONTRACT.md): one page for a person — the task as given, the results in tables
+// report.html (docs/cli.md): one page for a person — the task as given, the results in tables
 // with units, the proof residuals with pass/fail, every figure, every written file, and the 3D
 // view. Built from the same values as report.json and manifest.json, so the page's numbers are
 // theirs. It works opened from disk: its scripts are classic <script src> files beside it in

@@ -1,6 +1,6 @@
 #pragma once
 // The job's files in JSON: report.json (the exact numbers) and manifest.json (what was written),
-// CONTRACT.md "The output folder".
+// docs/cli.md "The output folder".
 #include "json_io.h"
 #include "screwmesh/pipeline/job.h"
 

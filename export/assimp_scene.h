@@ -1,6 +1,6 @@
 #pragma once
 // Private to screwmesh_export: the assimp scene of a list of parts, one child node per part (a
-// mesh on the root node makes assimp 5.2's writers misbehave, STACK.md), one material per part.
+// mesh on the root node makes assimp 5.2's writers misbehave, docs/dependencies.md), one material per part.
 #include <memory>
 #include <span>
 #include <string>

@@ -2,7 +2,7 @@
 // Private to screwmesh_export: glTF 2.0 binary (.glb) written directly, not through assimp. assimp
 // 5.2's glb2 writer lists extensions no material uses (KHR_materials_volume, FB_ngon_encoding,
 // which the Khronos validator reports), has no way to put the +Y-up rotation on the root node,
-// and aborts on some material properties (STACK.md); the few objects a mesh file needs are
+// and aborts on some material properties (docs/dependencies.md); the few objects a mesh file needs are
 // simple to write here, and the validator checks them (test_glb.cpp).
 #include <filesystem>
 #include <span>

@@ -1,6 +1,6 @@
 #pragma once
 // Private to screwmesh_export: ASCII STL written directly. assimp 5.2's writer names every solid
-// "AssimpScene" and averages vertex normals into facet normals (STACK.md); here the solid carries
+// "AssimpScene" and averages vertex normals into facet normals (docs/dependencies.md); here the solid carries
 // the part's name and each facet the normal of its own stored corners, as in binary STL.
 #include <filesystem>
 #include <span>

@@ -3,7 +3,7 @@
 // 80-byte header, a facet count and 50-byte facet records. assimp's stlb path (a deep copy of the
 // scene, post-processing, a stringstream fed 4 bytes at a time, then copied into the file) cost
 // 60-70 ms of CPU for 200k facets where writing the records costs 2-3 ms (bench_export.cpp), and
-// its facet normals are averages of vertex normals (STACK.md); the record is simple enough to
+// its facet normals are averages of vertex normals (docs/dependencies.md); the record is simple enough to
 // write here and its every field is tested (test_stl_facet_normals.cpp).
 #include <cstddef>
 #include <filesystem>

@@ -22,7 +22,7 @@ DesignResiduals design_residuals(const ModifiedYu& y, const std::array<Principal
   DesignResiduals r;
   for (int i = 0; i < 2; ++i) {
     const double sd = std::sin(s[i].delta), cd = std::cos(s[i].delta);
-    // algeq2 of §4.7.2 as printed (algeq1 is the same with δ1, θ12; ERRATA misprint 7)
+    // algeq2 of §4.7.2 as printed (algeq1 is the same with δ1, θ12; docs/conventions.md, misprint 7)
     const std::array<double, 6> num_terms = {
         8 * c * b * b * sd * k * a,          -8 * c * b * b * sd * k * k * k * a,
         -8 * c * b * b * k * k * cd * a * sk, 8 * b * k * k * a * a * sk * cd * c,

@@ -31,7 +31,7 @@ FiniteScrewCylindroid::FiniteScrewCylindroid(const Vec3& g1, const Vec3& v1, con
       v1_(checked_point(v1, "v1")),
       g2_(checked_direction(g2, "g2")),
       v2_(checked_point(v2, "v2")) {
-  // β from the half-angle pair: |g1 − g2| = 2 sin β, |g1 + g2| = 2 cos β (ERRATA 4: obtuse
+  // β from the half-angle pair: |g1 − g2| = 2 sin β, |g1 + g2| = 2 cos β (docs/conventions.md, misprint 4: obtuse
   // angles between g1 and g2 are β > π/4), accurate at both ends where atan2(|g1×g2|, g1·g2)
   // loses half its digits.
   const Vec3 diff = g1_ - g2_, sum = g1_ + g2_;

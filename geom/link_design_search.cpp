@@ -90,7 +90,7 @@ class Search {
       : linkage_(linkage), sizes_(sizes), o_(o), build_(linkage.at(linkage.reference_angle).axes) {
     std::vector<double> theta;
     for (int k = 0; k < o.samples; ++k) theta.push_back(2 * M_PI * k / o.samples);
-    // The flat poses (θ1 = 0, π) are where bars line up with the other joints (LINK-DESIGN.md).
+    // The flat poses (θ1 = 0, π) are where bars line up with the other joints (docs/link_design.md).
     for (const double flat : {0.0, M_PI})
       for (const double d : {0.0, 0.5, -0.5, 1.5, -1.5, 4.0, -4.0, 10.0, -10.0})
         theta.push_back(wrapped(flat + d * kDeg - linkage.reference_angle));
@@ -201,7 +201,7 @@ double widest(const LinkClearance& c) {
 }
 
 // The geometric cause where there is one: at a flat pose (θ1 = 0 or π) the feet line up
-// (LINK-DESIGN.md), and two opposite joint axes nearer than two bosses leave their bosses room
+// (docs/link_design.md), and two opposite joint axes nearer than two bosses leave their bosses room
 // only at long offsets along the axes. A nearly folded linkage (a ≈ b, α ≈ β) does that.
 std::string flat_pose_cause(const BennettLinkage& l, const LinkSizes& z, double gap) {
   std::string why;

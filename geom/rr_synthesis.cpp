@@ -81,7 +81,7 @@ RRDyad oriented_like(RRDyad d, const RRDyad& ref, PolishedDyad* angles = nullptr
 
 // The relative screws S12, S13, S23 of the task's displacements and its length: the largest
 // slide, or the distance between the points of S12 and S13 (Perez Gracia §4.2.1: with position 1
-// as the reference the task is the screws S_1i; ERRATA: D_1i = P_i · P_1⁻¹).
+// as the reference the task is the screws S_1i; docs/conventions.md: D_1i = P_i · P_1⁻¹).
 struct RelativeScrews {
   std::array<FiniteScrew, 3> s;
   double length = 0.0;
@@ -97,7 +97,7 @@ RelativeScrews relative_screws(const Task& task) {
 
 // Refuses (InputError naming the field to blame) the tasks that no Bennett linkage reaches:
 // equal positions and pure translations (refuse_pairs), parallel S12 and S13 (their 2-system
-// holds a pure translation) and a zero slide (the dyads collapse onto the screw axis; ERRATA,
+// holds a pure translation) and a zero slide (the dyads collapse onto the screw axis; docs/conventions.md,
 // cases that need care).
 void refuse_degenerate_task(const Task& task, const RelativeScrews& r) {
   const std::array<FiniteScrew, 3>& s = r.s;
@@ -166,7 +166,7 @@ PrincipalView principal_view(const TwoScrewCylindroid& cylindroid, const std::ar
 }
 
 // One dyad of the motion as the synthesis reports it. The closed form, its angles, then Newton on
-// the reaching equations D_1i = Rot_G(θ_i) · Rot_W(φ_i) (ERRATA; Perez Gracia eq. 2.8) for the
+// the reaching equations D_1i = Rot_G(θ_i) · Rot_W(φ_i) (docs/conventions.md; Perez Gracia eq. 2.8) for the
 // last digits when the closed form has not got them (polish_dyad keeps a start it cannot improve);
 // then the dyad in the world and principal frames, its Modified Yu coordinates (a, b, c, κ)
 // (§4.6, eqs. 4.18-4.19) with both axes directed like theirs, and the residuals of the design
@@ -208,7 +208,7 @@ void prove_reach(const std::array<RigidTransform, 3>& d1i, const std::array<Poli
 }
 
 // The synthesis (Perez Gracia §5.2, the design procedure): the relative screws, their cylindroid
-// and its principal frame (§5.2.1, eqs. 3.13 and 3.20; Parkin's pitch, ERRATA), the two dyads,
+// and its principal frame (§5.2.1, eqs. 3.13 and 3.20; Parkin's pitch, docs/conventions.md), the two dyads,
 // the Bennett linkage they form (eq. 2.2) and the proof.
 RRSynthesis solve(const Task& task) {
   RRSynthesis out;

@@ -62,7 +62,7 @@ TwoScrewCylindroid TwoScrewCylindroid::from_screws(const Screw& a, const Screw& 
   const double scale = std::max({std::abs(a.pitch), std::abs(b.pitch), pa.norm(), pb.norm()});
   c.kind = (h == 0.0 || h <= 1e-14 * scale) ? CylindroidKind::pencil : CylindroidKind::cylindroid;
   if (c.kind == CylindroidKind::cylindroid) {
-    // ERRATA form of eq. (3.13): both arguments of eq. 3.12 times sin δ > 0, so that A ≥ 0.
+    // docs/conventions.md form of eq. (3.13): both arguments of eq. 3.12 times sin δ > 0, so that A ≥ 0.
     c.sigma = std::atan2(c.d * sin_delta - dp * cos_delta, c.d * cos_delta + dp * sin_delta);
     c.amplitude = h / (2.0 * sin_delta);  // eq. (3.17): P_max − P_min = √(ΔP² + d²) / sin δ
   }  // a pencil has every pair of perpendicular generators as principal axes: keep X = s_A, σ = 0

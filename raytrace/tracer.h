@@ -14,7 +14,7 @@
 namespace screwmesh::raytrace {
 
 // Flush-to-zero and denormals-are-zero for the scope (Embree's traversal wants them in every
-// thread that traces, STACK.md); the caller's MXCSR is restored after, so TBB workers that later
+// thread that traces, docs/dependencies.md); the caller's MXCSR is restored after, so TBB workers that later
 // run other code (CGAL's interval arithmetic) see their own floating-point mode.
 class DenormalsOff {
  public:

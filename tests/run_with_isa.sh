@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_with_isa.sh ISA RAYTRACE_TESTS FIGURES_TESTS CLI_TESTS: the renderer's tests, the presets'
 # tests and the run tests with Embree pinned to one instruction set
-# (SCREWMESH_EMBREE_CONFIG=isa=ISA, CONTRACT.md), so that the narrower paths users' CPUs take are
+# (SCREWMESH_EMBREE_CONFIG=isa=ISA, docs/cli.md), so that the narrower paths users' CPUs take are
 # tested on this one. Exit 77 (ctest: skipped) when this CPU cannot execute ISA: Embree would
 # run it anyway and die of an illegal instruction.
 set -euo pipefail

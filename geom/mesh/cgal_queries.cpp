@@ -1,5 +1,5 @@
 // The CGAL side of mesh validity and collision queries (exact predicates, Epick kernel).
-// Kept to one translation unit: each CGAL TU costs ~18 s to compile (STACK.md).
+// Kept to one translation unit: each CGAL TU costs ~18 s to compile (docs/dependencies.md).
 #include "cgal_queries.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,5 +1,5 @@
 // The convex hull through CGAL, in a translation unit of its own so that only this file pays for
-// the hull's headers (STACK.md: CGAL in as few files as possible).
+// the hull's headers (docs/dependencies.md: CGAL in as few files as possible).
 #include "screwmesh/mesh/convex_hull.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,5 +1,5 @@
 // Booleans by CGAL corefinement (mesh_union.h, mesh_difference.h). Corefinement is the costliest
-// CGAL header to compile (~44 s, STACK.md), so every boolean lives in this one translation unit.
+// CGAL header to compile (~44 s, docs/dependencies.md), so every boolean lives in this one translation unit.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>

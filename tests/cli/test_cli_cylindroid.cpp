@@ -1,5 +1,5 @@
 // screwmesh cylindroid {"screws": [...]}: the Tsai-Roth cylindroid through the executable, output
-// shape of CONTRACT.md, and refused inputs.
+// shape of docs/cli.md, and refused inputs.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 

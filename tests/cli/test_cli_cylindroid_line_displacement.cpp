@@ -137,7 +137,7 @@ TEST(CliCylindroidLineDisplacement, SampleFileRuns) {
 }
 
 // Ramahi-Tokad Example 2 (eqs. 36-37): e1 = 1, e2 = 4, μ1 = 5, μ2 = 6.5 on Example 1's cylindroid;
-// the digits are ERRATA's verified ones (the paper prints five or six of them).
+// the digits are docs/conventions.md's verified ones (the paper prints five or six of them).
 TEST(CliCylindroidLineDisplacement, Example2SampleCombinesTwoGenerators) {
   const auto r = run_cli(std::string("cylindroid ") + SCREWMESH_SOURCE_DIR + "/samples/cylindroid_ramahi_tokad_example2.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -53,7 +53,7 @@ TEST_F(CliRun, WritesManifestAndReport) {
   EXPECT_EQ(manifest["outputs"].size(), paths.size());
   EXPECT_TRUE(manifest["figures"].empty());
   const json report = json::parse(slurp(dir / "out" / "report.json"));
-  // Tsai-Roth: the Bennett linkage of ERRATA "Verified numbers"
+  // Tsai-Roth: the Bennett linkage of docs/conventions.md "Verified numbers"
   EXPECT_NEAR(report["synthesis"]["bennett"]["r"].get<double>(), 0.7649541536, 1e-9);
   EXPECT_NEAR(report["synthesis"]["bennett"]["p"].get<double>(), 2.2236487496, 1e-9);
   for (const auto& o : manifest["outputs"]) EXPECT_TRUE(o["valid"].get<bool>());
@@ -111,7 +111,7 @@ TEST_F(CliRun, DefaultSampleSpecIsValid) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   const json report = json::parse(slurp(dir / "out" / "report.json"));
   EXPECT_NE(report["description"].get<std::string>().find("Tsai"), std::string::npos);
-  // Perez Gracia 5.3.1 on ERRATA's reading: the Bennett linkage of the Tsai-Roth task.
+  // Perez Gracia 5.3.1 on docs/conventions.md's reading: the Bennett linkage of the Tsai-Roth task.
   EXPECT_NEAR(report["synthesis"]["bennett"]["r"].get<double>(), 0.7649541536, 5e-11);
   EXPECT_NEAR(report["synthesis"]["bennett"]["p"].get<double>(), 2.2236487496, 5e-11);
   // Every kind of solid in every default format, each valid, and Figs. 6.1-6.3 and 4.5.

@@ -38,7 +38,7 @@ TEST(CliSynth, TsaiRothSample) {
   EXPECT_NEAR(d["modified_yu"]["b"].get<double>(), .9271547677, 5e-10);
   EXPECT_NEAR(d["modified_yu"]["c"].get<double>(), .6453985164, 5e-10);
   EXPECT_NEAR(d["modified_yu"]["kappa_deg"].get<double>(), 3.412931041 * 180 / M_PI, 5e-8);
-  // G_numer in the principal frame (ERRATA: to 2.5e-9)
+  // G_numer in the principal frame (docs/conventions.md: to 2.5e-9)
   EXPECT_LE((vec(d["principal"]["fixed_axis"]["direction"]) - V(.8838278702, -.1206493541, .4519867580)).cwiseAbs().maxCoeff(), 2.5e-9);
   EXPECT_LE((vec(d["principal"]["fixed_axis"]["moment"]) - V(-.5853506912, -.3598007854, 1.048569486)).cwiseAbs().maxCoeff(), 2.5e-9);
   // world axes: unit directions, moments orthogonal; the principal transform maps one onto the other
@@ -71,7 +71,7 @@ TEST(CliSynth, SecondExampleSample) {
   const auto r = run_cli("synth -", sample("perez_gracia_example2.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
-  const json& d = j["dyads"][1];  // ERRATA's (G, W) has c < 0
+  const json& d = j["dyads"][1];  // docs/conventions.md's (G, W) has c < 0
   EXPECT_LE((vec(d["principal"]["fixed_axis"]["direction"]) - V(0.9467972934, 0.3162573988, -0.0596334039)).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LE((vec(d["principal"]["moving_axis"]["moment"]) - V(-0.3303638747, -0.8751477804, -0.295119822)).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_NEAR(j["bennett"]["r"].get<double>(), 1.845951180, 1e-9);

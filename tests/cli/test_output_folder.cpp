@@ -1,4 +1,4 @@
-// CONTRACT "The output folder", what DIR may hold and what a failed run leaves: empty, absent
+// docs/cli.md, "The output folder", what DIR may hold and what a failed run leaves: empty, absent
 // or an earlier output (replaced whole); anything else refused and untouched; leftovers of a
 // killed run put right; a commit failing half-way undone; DIR on another file system; failed
 // writes. Signals, the lock and batches: test_output_folder_runs.cpp.

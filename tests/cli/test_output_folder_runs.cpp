@@ -1,4 +1,4 @@
-// CONTRACT "The output folder" while runs are under way: signals undo a run, the lock refuses a
+// docs/cli.md, "The output folder" while runs are under way: signals undo a run, the lock refuses a
 // second run on DIR, a killed run's worker dies with it, batches keep to distinct folders
 // inside DIR. What DIR may hold and failed writes: test_output_folder.cpp.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// DIR/motion.glb of the default sample's run (CONTRACT.md): the Khronos validator reports
+// DIR/motion.glb of the default sample's run (docs/cli.md): the Khronos validator reports
 // nothing; four link nodes and one animation "cycle" whose channels share their times, one key a
 // degree over a full turn or the widest collision-free range of report.json; read back by the
 // test itself, each pair of neighbouring links turns about one fixed axis with no slide along it,

@@ -1,5 +1,5 @@
 // The formats offered: each name parses back to its format; assimp's formats that do not
-// re-import (binary fbx, stp; STACK.md) are not offered; glTF alone is in metres.
+// re-import (binary fbx, stp; docs/dependencies.md) are not offered; glTF alone is in metres.
 #include <gtest/gtest.h>
 
 #include "screwmesh/export/mesh_format.h"

@@ -1,4 +1,4 @@
-// The STL files as admesh, an outside STL checker, sees them (STACK.md: facet normals averaged
+// The STL files as admesh, an outside STL checker, sees them (docs/dependencies.md: facet normals averaged
 // from vertex normals make admesh "fix" every facet; degenerate facets make an invalid STL).
 // `admesh -e -d -v` checks exact edge matching, facet orientation and normal values; every count
 // of something it had to fix must be 0. Fails when admesh is not installed (scripts/setup installs

@@ -1,5 +1,5 @@
 // The Bennett linkage (Perez Gracia ch. 2, §4.5-4.6): loop closure, the unique assembly, the
-// tetrahedron in Modified Yu's coordinates, the Tsai-Roth linkage (ERRATA) and the cylindroid of
+// tetrahedron in Modified Yu's coordinates, the Tsai-Roth linkage (docs/conventions.md) and the cylindroid of
 // the coupler's displacement screws.
 #include <gtest/gtest.h>
 
@@ -28,7 +28,7 @@ BennettLinkage random_linkage(test::RandomGeometry& rnd) {
   }
 }
 
-// Tsai-Roth, ERRATA "Verified numbers": Modified Yu parameters of the first dyad.
+// Tsai-Roth, docs/conventions.md "Verified numbers": Modified Yu parameters of the first dyad.
 const BennettTetrahedron kTsaiRoth{-1.22013487, 0.9271547678, 0.6453985162, 3.4129310408};
 
 double line_gap(const Line& p, const Line& q) {  // sense ignored
@@ -165,7 +165,7 @@ TEST(BennettTetrahedron, TsaiRothAxesAndLinkage) {
   double worst = 0.0;  // a full cycle
   for (int k = 0; k < 360; ++k) worst = std::max(worst, l.at(l.reference_angle + k * M_PI / 180).loop_residual);
   EXPECT_LE(worst, 1e-14);
-  // ERRATA: the second dyad is the first under the half turn about Z, fixed and moving exchanged
+  // docs/conventions.md: the second dyad is the first under the half turn about Z, fixed and moving exchanged
   const BennettTetrahedron s = kTsaiRoth.second_dyad();
   const RigidTransform rz{Eigen::AngleAxisd(M_PI, Vec3::UnitZ()).toRotationMatrix(), Vec3::Zero()};
   EXPECT_LE(line_gap(s.fixed_axis(), rz.apply(w)), 1e-12);
@@ -173,7 +173,7 @@ TEST(BennettTetrahedron, TsaiRothAxesAndLinkage) {
 }
 
 TEST(BennettTetrahedron, SecondExampleDyadsOfTheErrata) {
-  // ERRATA misprint 8 (δ = 60°, d = 2.5 reading): G, W in the principal frame; H, V = Rz(π) W, Rz(π) G
+  // docs/conventions.md, misprint 8 (δ = 60°, d = 2.5 reading): G, W in the principal frame; H, V = Rz(π) W, Rz(π) G
   const Line g = Line::from_plucker({0.9467972934, 0.3162573988, -0.0596334039}, {-0.2994539521, 0.8691460099, -0.145025011});
   const Line w = Line::from_plucker({0.9414755847, -0.3144797958, -0.1213514788}, {-0.3303638747, -0.8751477804, -0.295119822});
   const RigidTransform rz{Eigen::AngleAxisd(M_PI, Vec3::UnitZ()).toRotationMatrix(), Vec3::Zero()};

@@ -26,7 +26,7 @@ TEST(FiniteScrewCylindroidExample1, ConstantsOfEq35) {
   EXPECT_NEAR(f.d(), 8.0, 1e-14);
   EXPECT_NEAR(f.h(), 2.0, 1e-14);
   EXPECT_NEAR(f.beta(), M_PI / 3, 1e-15);
-  // ERRATA 4: 2β = atan2(|g1 × g2|, g1·g2), not atan of the absolute value (which gives π/6).
+  // docs/conventions.md, misprint 4: 2β = atan2(|g1 × g2|, g1·g2), not atan of the absolute value (which gives π/6).
   EXPECT_NEAR(2 * f.beta(), std::atan2(f.g1().cross(f.g2()).norm(), f.g1().dot(f.g2())), 1e-15);
   // The example is given in Sticher's frame: the frame is the identity.
   const RigidTransform s = f.sticher_to_world();
@@ -61,7 +61,7 @@ TEST(FiniteScrewCylindroidExample1, VerifiedNumbers) {
 
 TEST(FiniteScrewCylindroidExample1, EndsAreTheExtremesOfY) {
   const auto f = example1();
-  // eq. (22) as printed; ERRATA 6: the '+' root gives Y1 (the minimum), the '−' root Y2.
+  // eq. (22) as printed; docs/conventions.md, misprint 6: the '+' root gives Y1 (the minimum), the '−' root Y2.
   const double d = 8, h = 2, sb = kSin60, cb = 0.5, r = std::sqrt(h * h * cb * cb + 4 * d * d);
   const double tan_minus = (-h * sb * cb - sb * r) / (2 * d), tan_plus = (-h * sb * cb + sb * r) / (2 * d);
   EXPECT_NEAR(f.nodal_y(2 * std::atan(tan_plus)), f.y1(), 1e-13);
@@ -134,7 +134,7 @@ TEST(FiniteScrewCylindroidExample1, MatricesOfEqs17And18) {
   EXPECT_LE((f.t12() * f.g1() - f.g2()).norm(), 1e-15);
   for (double al : {-2.5, -0.3, 0.0, 1.1, 3.0}) {
     const double ca = std::cos(al), sa = std::sin(al), cb = std::cos(b), sb = std::sin(b);
-    Mat3 t2;  // eq. (18), its [3,2] entry with the missing β restored (ERRATA 9)
+    Mat3 t2;  // eq. (18), its [3,2] entry with the missing β restored (docs/conventions.md, misprint 9)
     t2 << ca, -sa * cb, -sa * sb, sa * cb, ca * cb * cb + sb * sb, (ca - 1) * cb * sb, sa * sb,
         (ca - 1) * cb * sb, ca * sb * sb + cb * cb;
     EXPECT_LE((f.t2(al) - t2).cwiseAbs().maxCoeff(), 1e-15) << al;
@@ -147,7 +147,7 @@ TEST(FiniteScrewCylindroidExample1, PrintedClosedFormsOfEq19) {
   for (double al = -3.1; al <= 3.1; al += 0.05) {
     const double t = std::tan(al / 2), q = std::sqrt(sb * sb + t * t);
     const FiniteScrew s = f.screw(al);
-    // cos θ with ERRATA 2's sign, and the tan(θ/2) form.
+    // cos θ with docs/conventions.md, misprint 2's sign, and the tan(θ/2) form.
     EXPECT_NEAR(std::cos(s.angle), cb * cb * std::cos(al) - sb * sb, 1e-14) << al;
     EXPECT_NEAR(std::tan(s.angle / 2), q / cb, 1e-12 * (1 + q / cb)) << al;
     EXPECT_LE((s.axis - (sb / q) * Vec3(1, 0, t / sb)).norm(), 1e-14) << al;

@@ -105,7 +105,7 @@ TEST(FiniteScrewCylindroid2System, ParkinPitchIsTheOnlyOneGivingRankTwo) {
     auto sv = [](const auto& m) { return Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues(); };
     const auto sp = sv(parkin), ss = sv(sine), sc = sv(cardinal);
     ASSERT_LE(sp(2), 1e-12 * sp(0)) << i;
-    if (i == 0) {  // ERRATA: rank 2 with Parkin's pitch, 3 with t/sin θ, 4 with t/θ
+    if (i == 0) {  // docs/conventions.md: rank 2 with Parkin's pitch, 3 with t/sin θ, 4 with t/θ
       EXPECT_GT(ss(2), 1e-4 * ss(0));
       EXPECT_LE(ss(3), 1e-12 * ss(0));
       EXPECT_GT(sc(3), 1e-4 * sc(0));
@@ -136,7 +136,7 @@ TEST(FiniteScrewCylindroid2System, BasisCombinationIsEveryUnitScrew) {
 }
 
 TEST(FiniteScrewCylindroid2System, BasisScrewsStraightFromTheData) {
-  // Section 7 with ERRATA 5 and 7, evaluated from g1, g2, v1, v2 by the textbook closest points.
+  // Section 7 with docs/conventions.md, misprint 5 and 7, evaluated from g1, g2, v1, v2 by the textbook closest points.
   test::RandomGeometry rnd(9);
   for (int i = 0; i < 300; ++i) {
     const Task k = random_task(rnd);

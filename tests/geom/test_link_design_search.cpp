@@ -31,7 +31,7 @@ double sampled_least(const BennettLinkage& l, const LinkDesignResult& r) {
 }
 
 TEST(LinkDesignSearch, TheLinkDesignCardsLinkageTurnsFully) {
-  // LINK-DESIGN.md's linkage: straight bars hit a joint twice a turn; the search turns it fully.
+  // docs/link_design.md's linkage: straight bars hit a joint twice a turn; the search turns it fully.
   const BennettLinkage l = linkage(60, 45 * kDeg, 80 * kDeg, 1.0);
   const auto axes = l.at(l.reference_angle).axes;
   const LinkDesignResult r = search_link_design(l, size_links(link_lengths(axes)));

@@ -1,5 +1,5 @@
 // Three-position synthesis of RR dyads (Perez Gracia ch. 5): both worked examples to their printed
-// digits (ERRATA readings), the half-turn symmetry of the two dyads, the design equations as the
+// digits (docs/conventions.md readings), the half-turn symmetry of the two dyads, the design equations as the
 // cross-check, and the refusals of degenerate tasks.
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@ FiniteScrew tsai_roth_s12() { return table_row({0, 0, 1}, {0, 0, 0}, 40, 0.8); }
 FiniteScrew tsai_roth_s13() {
   return table_row({std::sin(30 * kDeg), 0, std::cos(30 * kDeg)}, {0, 1, 0}, 70, 0.6);
 }
-// Example 2 on ERRATA misprint 8's consistent reading: δ = 60°, d = 2.5.
+// Example 2 on docs/conventions.md, misprint 8's consistent reading: δ = 60°, d = 2.5.
 FiniteScrew example2_s12() { return table_row({1, 0, 0}, {0, 0, 0}, 30, 0.5); }
 FiniteScrew example2_s13() {
   return table_row({std::cos(60 * kDeg), std::sin(60 * kDeg), 0}, {0, 0, 2.5}, 90, 0.2);
@@ -73,19 +73,19 @@ TEST(RRSynthesis, TsaiRothDesign) {
   EXPECT_NEAR(d.yu.b, .9271547677, 5e-10);
   EXPECT_NEAR(d.yu.c, .6453985164, 5e-10);
   EXPECT_NEAR(d.yu.kappa, 3.412931041, 5e-10);
-  // ERRATA's re-derived digits
+  // docs/conventions.md's re-derived digits
   EXPECT_NEAR(d.yu.a, -1.22013487, 1e-9);
   EXPECT_NEAR(d.yu.b, 0.9271547678, 1e-10);
   EXPECT_NEAR(d.yu.c, 0.6453985162, 1e-10);
   EXPECT_NEAR(d.yu.kappa, 3.4129310408, 1e-10);
-  // G_numer and W_numer, principal frame, to the 2.5e-9 ERRATA gives (Maple's z0 is 1.6e-9 off)
+  // G_numer and W_numer, principal frame, to the 2.5e-9 docs/conventions.md gives (Maple's z0 is 1.6e-9 off)
   EXPECT_LE(oriented_gap(d.principal.fixed_axis, {.8838278702, -.1206493541, .4519867580},
                          {-.5853506912, -.3598007854, 1.048569486}), 2.5e-9);
   EXPECT_LE(oriented_gap(d.principal.moving_axis, {.9246409849, .1262206607, .3593151722},
                          {-.3708108723, .3434393781, .8335795652}), 2.5e-9);
   expect_half_turn_partners(r, 1e-14);
   expect_proof(r, 1e-14);
-  // The Bennett linkage of the two dyads (ERRATA)
+  // The Bennett linkage of the two dyads (docs/conventions.md)
   EXPECT_NEAR(r.bennett.r, 0.7649541536, 1e-10);
   EXPECT_NEAR(r.bennett.rho, 0.2676285290, 1e-10);
   EXPECT_NEAR(r.bennett.p, 2.2236487496, 1e-10);
@@ -116,7 +116,7 @@ TEST(RRSynthesis, TsaiRothFromPositionsAnywhere) {
 TEST(RRSynthesis, SecondExampleOnTheConsistentReading) {
   const RRSynthesis r = synthesize_rr(example2_s12(), example2_s13());
   EXPECT_NEAR(r.cylindroid.sigma, 1.368832673, 1e-9);
-  // ERRATA misprint 8: G, W of the δ = 60°, d = 2.5 reading; it is the dyad with c < 0.
+  // docs/conventions.md, misprint 8: G, W of the δ = 60°, d = 2.5 reading; it is the dyad with c < 0.
   const SynthesizedDyad& d = r.dyads[1];
   EXPECT_LT(d.yu.c, 0.0);
   EXPECT_LE(oriented_gap(d.principal.fixed_axis, {0.9467972934, 0.3162573988, -0.0596334039},

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// A row of Perez Gracia's ch. 5 tables as a screw with Parkin's pitch t / (2 tan(θ/2)) (ERRATA).
+// A row of Perez Gracia's ch. 5 tables as a screw with Parkin's pitch t / (2 tan(θ/2)) (docs/conventions.md).
 Screw table_screw(const Vec3& direction, const Vec3& location, double angle_deg, double t) {
   return Screw::from_point_direction(location, direction, t / (2.0 * std::tan(0.5 * angle_deg * kDeg)));
 }
@@ -34,8 +34,8 @@ Eigen::Matrix<double, 6, 1> six(const DualVector& s) {
 
 TEST(TwoScrewCylindroid, TsaiRothPrincipalAxes) {
   const auto c = TwoScrewCylindroid::from_screws(tsai_roth_s12(), tsai_roth_s13());
-  EXPECT_NEAR(c.z0, 1.0807103604, 1e-10);     // ERRATA; printed r_zx = 1.080710362
-  EXPECT_NEAR(c.sigma, 1.1142826553, 1e-10);  // ERRATA; printed r_σ = 1.114282655
+  EXPECT_NEAR(c.z0, 1.0807103604, 1e-10);     // docs/conventions.md; printed r_zx = 1.080710362
+  EXPECT_NEAR(c.sigma, 1.1142826553, 1e-10);  // docs/conventions.md; printed r_σ = 1.114282655
   EXPECT_NEAR(c.pitch_min, 0.425736, 5e-7);
   EXPECT_NEAR(c.pitch_max, 2.833750, 5e-7);
   EXPECT_NEAR(c.delta, 30 * kDeg, 1e-15);
@@ -54,7 +54,7 @@ TEST(TwoScrewCylindroid, TsaiRothPrincipalAxes) {
 }
 
 TEST(TwoScrewCylindroid, SecondExampleOnTheConsistentReading) {
-  // ERRATA misprint 8: δ = 60°, d = 2.5 reproduces the printed rσ and rzs.
+  // docs/conventions.md, misprint 8: δ = 60°, d = 2.5 reproduces the printed rσ and rzs.
   const Screw s12 = table_screw({1, 0, 0}, {0, 0, 0}, 30, 0.5);
   const Screw s13 = table_screw({std::cos(60 * kDeg), std::sin(60 * kDeg), 0}, {0, 0, 2.5}, 90, 0.2);
   const auto c = TwoScrewCylindroid::from_screws(s12, s13);
@@ -150,7 +150,7 @@ TEST(TwoScrewCylindroid, ClosedFormsAgree) {
     ASSERT_NEAR(c.z0, 0.5 * (zmax + zmin), tol);
     for (int k = 0; k < 8; ++k) {
       const double t = rnd.uniform(-M_PI, M_PI), s = std::sin(t), co = std::cos(t);
-      // eq. (3.11) with ERRATA misprint 1 corrected
+      // eq. (3.11) with docs/conventions.md, misprint 1 corrected
       const double p311 = (b.pitch + c.d * cot) * s * s + (dp * cot - c.d) * co * s + a.pitch * co * co;
       const double z311 = (c.d - dp * cot) * s * s + (dp + c.d * cot) * co * s;
       const Screw g = c.generator(t);

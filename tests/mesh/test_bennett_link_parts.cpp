@@ -167,7 +167,7 @@ TEST(BennettLinkParts, RefusesParallelOrMeetingAxesAndTightHoles) {
   EXPECT_EQ(test::refused_argument([&] { bennett_link_parts(linkage.axes(1.0), o); }), "clearance");
 }
 
-// The certified design of LINK-DESIGN.md's linkage, checked on the meshes themselves with exact
+// The certified design of docs/link_design.md's linkage, checked on the meshes themselves with exact
 // predicates: no two links meet at 120 angles of the full turn, and each pin is captive (its
 // link slid along the joint axis by more than the axial clearance hits the mate's ring, by less
 // it does not).

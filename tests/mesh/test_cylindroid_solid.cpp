@@ -19,7 +19,7 @@ namespace {
 
 using geom::Vec3;
 constexpr double pi = std::numbers::pi;
-// Ramahi-Tokad Example 1: Y1, Y2 (ERRATA), A = (Y2 − Y1)/2.
+// Ramahi-Tokad Example 1: Y1, Y2 (docs/conventions.md), A = (Y2 − Y1)/2.
 constexpr double example1_A = 0.5 * (1.303544258403959 + 3.324270200567649);
 
 // The Sticher-frame finite screw cylindroid of Ramahi-Tokad eq. (19) (nodal line = y-axis), as in
@@ -81,7 +81,7 @@ TEST(ConoidSlab, Example1FiniteScrewCylindroidInStichersFrame) {
   const double chordal_error = 0.01;
   const ConoidSlab slab = conoid_slab(s, y_axis, 0.2, chordal_error, 0.3, 0.4);
   EXPECT_TRUE(slab.needs_hub);
-  // The hub covers the nodal segment's ends Y1, Y2 (ERRATA) and the slab's half-thickness 0.1
+  // The hub covers the nodal segment's ends Y1, Y2 (docs/conventions.md) and the slab's half-thickness 0.1
   // beyond them, and more: near the ends the generators' heights change fast with their turn, so
   // the walls stand highest (0.18 beyond) off the ends. The slab's generators sample the surface
   // within the chordal error, and their walls' extremes come within it of the exact ones.

@@ -49,7 +49,7 @@ std::string refused_argument(const Task& task, const ModelOptions& options) {
 TEST(BuildModel, TsaiRothGivesPerezGraciasBennettLinkage) {
   const Model m = build_model(tsai_roth(), coarse({"tetrahedron"}));
   ASSERT_TRUE(m.report.synthesis.has_value());
-  // Perez Gracia §5.3.1: r = 0.7649541536, p = 2.2236487496 (ERRATA's verified digits)
+  // Perez Gracia §5.3.1: r = 0.7649541536, p = 2.2236487496 (docs/conventions.md's verified digits)
   EXPECT_NEAR(m.report.synthesis->bennett.r, 0.7649541536, 5e-11);
   EXPECT_NEAR(m.report.synthesis->bennett.p, 2.2236487496, 5e-11);
   EXPECT_EQ(m.report.task_kind, "relative_screws");

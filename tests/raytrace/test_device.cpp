@@ -1,5 +1,5 @@
 // The Embree device: the instruction set it is pinned to, the packet width it traces natively,
-// and SCREWMESH_EMBREE_CONFIG (CONTRACT.md) honoured by the process device.
+// and SCREWMESH_EMBREE_CONFIG (docs/cli.md) honoured by the process device.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// OutputFolderTest: a scratch directory with small run specs, for the tests of CONTRACT "The
+// OutputFolderTest: a scratch directory with small run specs, for the tests of docs/cli.md, "The
 // output folder" (tests/cli/test_output_folder*.cpp).
 #include <filesystem>
 #include <fstream>

@@ -10,7 +10,7 @@
 
 namespace screwmesh::core {
 
-// name starts with the kind of solid (cylindroid…, tetrahedron…, link…, assembly…), CONTRACT.md.
+// name starts with the kind of solid (cylindroid…, tetrahedron…, link…, assembly…), docs/cli.md.
 struct Part {
   std::string name;
   TriangleMesh mesh;

@@ -1,6 +1,6 @@
 #pragma once
 // write_motion_glb: parts and a keyed rigid motion of each, as one animated glTF binary (.glb) —
-// the file a person opens in Blender or three.js to watch a linkage move (CONTRACT.md, motion.glb).
+// the file a person opens in Blender or three.js to watch a linkage move (docs/cli.md, motion.glb).
 #include <cstddef>
 #include <filesystem>
 #include <span>

@@ -11,7 +11,7 @@
 
 namespace screwmesh::export_ {
 
-// One file written, for the run manifest (CONTRACT.md: path, part, format, triangles).
+// One file written, for the run manifest (docs/cli.md: path, part, format, triangles).
 struct WrittenFile {
   std::filesystem::path path;  // as written: dir / file_name(...)
   std::string part;            // the part's name

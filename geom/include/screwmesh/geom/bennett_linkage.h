@@ -55,7 +55,7 @@ struct BennettLinkage {
                                          const RigidTransform& yu_to_world = RigidTransform::identity(),
                                          double tol = kDefaultTolerance);
 
-  // sin((β+α)/2) / sin((β−α)/2): tan(θ1/2) tan(θ2/2) = K (ERRATA misprint 6, eqs. 2.4-2.5).
+  // sin((β+α)/2) / sin((β−α)/2): tan(θ1/2) tan(θ2/2) = K (docs/conventions.md, misprint 6, eqs. 2.4-2.5).
   double angle_ratio() const;
   // θ2 for the input θ1 (radians), from the angle relation; continuous through θ1 = 0.
   double coupler_angle(double theta1) const;

@@ -23,7 +23,7 @@ struct BennettTetrahedron {
   // Modified Yu's coordinates (unit directions).
   Line fixed_axis() const;
   Line moving_axis() const;
-  // The other dyad of the same linkage, (b, a, −c, 2π − κ) (ERRATA): its fixed axis is H through D,
+  // The other dyad of the same linkage, (b, a, −c, 2π − κ) (docs/conventions.md): its fixed axis is H through D,
   // its moving axis V through C.
   BennettTetrahedron second_dyad() const;
   // The vertices A (on G), B (on W), C (on V), D (on H), Modified Yu's coordinates.

@@ -18,7 +18,7 @@ struct CommonNormal {
 };
 
 // The common normal directed from a to b: n = unit(a.direction × b.direction), so θ ∈ (0, π) and d
-// may be negative (the sign Perez Gracia's principal frame uses, ERRATA).
+// may be negative (the sign Perez Gracia's principal frame uses, docs/conventions.md).
 // Lines whose directions make a sine ≤ parallel_tol are treated as parallel (then θ = 0, or π for
 // antiparallel lines): the normal is the perpendicular from a's foot point a.point() to b, with
 // d ≥ 0; for coincident lines (d = 0 to rounding) it is any_perpendicular(a.direction) through

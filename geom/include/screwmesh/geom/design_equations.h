@@ -1,7 +1,7 @@
 #pragma once
 // The design equations of the three-position RR synthesis in Modified Yu's coordinates (Perez
 // Gracia §4.7): eq. (4.20) ties the tetrahedron to the cylindroid, eqs. (4.21)-(4.22) — the
-// printed algeq1..algeq4 of §4.7.2 with ERRATA misprint 7 corrected (algeq1 takes algeq2's form)
+// printed algeq1..algeq4 of §4.7.2 with docs/conventions.md, misprint 7 corrected (algeq1 takes algeq2's form)
 // — are the four equations in (a, b, c, κ). Here they are the cross-check of the closed-form
 // synthesis: at its solution every residual is at rounding level.
 #include <array>

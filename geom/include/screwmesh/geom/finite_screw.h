@@ -44,7 +44,7 @@ struct FiniteScrew {
   double pitch() const;
   // Parkin's pitch λ / (2 tan(θ/2)) (Ramahi-Tokad eq. (33)); 0 at a half turn.
   double parkin_pitch() const;
-  // Perez Gracia's screw of the displacement (ERRATA conventions): tan(θ/2)(n + ε ζ⊥×n) +
+  // Perez Gracia's screw of the displacement (docs/conventions.md conventions): tan(θ/2)(n + ε ζ⊥×n) +
   // ε (λ/2) n, of magnitude tan(θ/2) and Parkin's pitch. Infinite at θ = π.
   DualVector rodrigues_screw() const;
   // Appendix 1's dual magnitude tan(θ̂/2) with θ̂ = θ + ελ.

@@ -1,6 +1,6 @@
 #pragma once
 // FiniteScrewCylindroid: the ∞¹ finite screws that carry a directed line g1 with a point v1 on it
-// onto the line g2 with the point v2 (Ramahi-Tokad, the whole paper; ERRATA.md conventions).
+// onto the line g2 with the point v2 (Ramahi-Tokad, the whole paper; docs/conventions.md conventions).
 //
 // The generators are parametrized by α ∈ [−π, π], the extra rotation about L2 after the minimal
 // rotation T12 (eq. 14). Everything is evaluated with the half angle (s, c) = (sin α/2, cos α/2)
@@ -36,7 +36,7 @@ class FiniteScrewCylindroid {
   const Vec3& g2() const { return g2_; }
   const Vec3& v2() const { return v2_; }
 
-  // ---- eq. (35), corrected (ERRATA 4, 5): half the signed distance between the lines along
+  // ---- eq. (35), corrected (docs/conventions.md, misprint 4, 5): half the signed distance between the lines along
   // g1 × g2, h = (v2 − foot2)·g2 − (v1 − foot1)·g1 from the feet of the common perpendicular, and
   // 2β = atan2(|g1 × g2|, g1·g2) ∈ [0, π], computed as β = atan2(|g1 − g2|, |g1 + g2|).
   double d() const { return d_; }
@@ -52,7 +52,7 @@ class FiniteScrewCylindroid {
 
   // ---- the general route, eqs. (13)-(16), in world coordinates.
   Mat3 t12() const;                  // rotation by 2β about g1 × g2, T12 g1 = g2
-  Vec3 xi12() const;                 // ξ12 = v2 − T12 v1 (ERRATA 3)
+  Vec3 xi12() const;                 // ξ12 = v2 − T12 v1 (docs/conventions.md, misprint 3)
   RigidTransform h12() const { return {t12(), xi12()}; }
   Mat3 t2(double alpha) const;       // eq. (15): α right-handed about +g2
   Mat3 t1(double alpha) const;       // T1α = T2α T12
@@ -62,7 +62,7 @@ class FiniteScrewCylindroid {
   // Its screw (θ1α, n1α, λ1α, ζ⊥1α) by Chasles (eqs. 7, 10, 12, 16).
   FiniteScrew screw_general(double alpha) const;
 
-  // ---- the closed forms, eq. (19) (ERRATA 2), α ∈ [−π, π].
+  // ---- the closed forms, eq. (19) (docs/conventions.md, misprint 2), α ∈ [−π, π].
   // The same screw in world coordinates; n·(g1 × g2) ≥ 0, θ ∈ (0, π].
   FiniteScrew screw(double alpha) const;
   double angle(double alpha) const;    // θ1α, radians: tan(θ/2) = √(sin²β + tan²(α/2)) / cos β
@@ -85,7 +85,7 @@ class FiniteScrewCylindroid {
   // ---- the nodal line and the extent of the surface (eqs. 21-23).
   Line nodal_line() const;           // through the centre (Ymid), along g1 − g2 (Sticher +y)
   Vec3 centre() const;               // world point at Ymid
-  double y1() const;                 // the lower end (ERRATA 6: eq 22's '+' root)
+  double y1() const;                 // the lower end (docs/conventions.md, misprint 6: eq 22's '+' root)
   double y2() const;                 // the upper end
   double y_mid() const;              // −h (sin²β + 1) / (4 sin β)
   double half_length() const;        // (Y2 − Y1)/2 = cos β √(h²cos²β + 4d²) / (4 sin β)
@@ -111,7 +111,7 @@ class FiniteScrewCylindroid {
   // The unit screw of generator α with pitch parkin + r4 (eq. 25), world Plücker coordinates.
   DualVector unit_screw(double alpha, double r4 = 0.0) const;
   // The basis screws of eq. (34) in the world, unit: ℘α=0 along g1 × g2 through Y = −h/(2 sin β)
-  // with pitch r4 − d cot β; ℘α=π along g1 + g2 through Y = −h sin β / 2 with pitch r4 (ERRATA 7).
+  // with pitch r4 − d cot β; ℘α=π along g1 + g2 through Y = −h sin β / 2 with pitch r4 (docs/conventions.md, misprint 7).
   Screw basis_alpha_0(double r4 = 0.0) const;
   Screw basis_alpha_pi(double r4 = 0.0) const;
 

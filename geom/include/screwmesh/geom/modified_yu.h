@@ -4,7 +4,7 @@
 // (a cos κ/2, a sin κ/2, −c/2), the moving axis W through (b cos κ/2, −b sin κ/2, c/2): a and b
 // are half the diagonals (signed), c the height (signed), κ the angle between the diagonals.
 // The other dyad of the same Bennett linkage is the half turn about Z with fixed and moving
-// exchanged, (b, a, −c, 2π − κ) (ERRATA).
+// exchanged, (b, a, −c, 2π − κ) (docs/conventions.md).
 #include "screwmesh/geom/rr_dyad.h"
 
 namespace screwmesh::geom {

@@ -1,5 +1,5 @@
 #pragma once
-// RigidTransform: a proper rigid displacement x ↦ R x + t of world points (ERRATA conventions:
+// RigidTransform: a proper rigid displacement x ↦ R x + t of world points (docs/conventions.md conventions:
 // 4×4 [[R, t], [0, 1]], maps the moving frame into the fixed frame).
 #include <string>
 
@@ -32,7 +32,7 @@ struct RigidTransform {
 
   Vec3 apply_point(const Vec3& x) const { return rotation * x + translation; }
   Vec3 apply_vector(const Vec3& v) const { return rotation * v; }
-  // A line moves as d' = R d, m' = R m + t × R d (ERRATA conventions).
+  // A line moves as d' = R d, m' = R m + t × R d (docs/conventions.md conventions).
   Line apply(const Line& l) const {
     const Vec3 d = rotation * l.direction;
     return {d, rotation * l.moment + translation.cross(d)};

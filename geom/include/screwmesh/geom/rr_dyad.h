@@ -1,6 +1,6 @@
 #pragma once
 // RRDyad: the spatial RR chain of Perez Gracia ch. 2 — a fixed axis G and a moving axis W — and
-// the inverse problem of reaching a displacement with it: D = Rot_G(θ) · Rot_W(φ) (ERRATA
+// the inverse problem of reaching a displacement with it: D = Rot_G(θ) · Rot_W(φ) (docs/conventions.md
 // convention: rotate about the moving axis W where it is at position 1, then about G).
 #include "screwmesh/geom/dual_quaternion.h"
 

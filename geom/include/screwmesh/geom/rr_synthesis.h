@@ -45,7 +45,7 @@ struct RRSynthesis {
   double relative_residual = 0.0;  // the same with translation entries divided by scale
 };
 
-// Synthesis from three positions (moving frame → world, ERRATA: D_1i = P_i · P_1⁻¹). Refuses with
+// Synthesis from three positions (moving frame → world, docs/conventions.md: D_1i = P_i · P_1⁻¹). Refuses with
 // InputError naming the argument (e.g. "positions[2]") equal positions, pure translations between two
 // positions, parallel relative screws, zero slide between two positions, and tasks with no
 // isolated real solution.

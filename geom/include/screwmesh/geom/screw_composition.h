@@ -8,11 +8,11 @@ namespace screwmesh::geom {
 // The screw of the displacement "first a, then b" (both in the world frame): of b·a.
 FiniteScrew compose(const FiniteScrew& a, const FiniteScrew& b);
 // The relative screw from displacement a to displacement b: the one that, applied after a, gives
-// b, i.e. of b·a⁻¹ (D_1i = P_i P_1⁻¹ of ERRATA for a = P_1, b = P_i).
+// b, i.e. of b·a⁻¹ (D_1i = P_i P_1⁻¹ of docs/conventions.md for a = P_1, b = P_i).
 FiniteScrew relative_screw(const RigidTransform& a, const RigidTransform& b);
 
 // Appendix 1's screw of a displacement, tan(θ̂/2) ŝ with θ̂ = θ + ελ and ŝ the unit axis line:
-// magnitude tan(θ/2), pitch λ / sin θ (not Parkin's, see ERRATA and FiniteScrew::rodrigues_screw).
+// magnitude tan(θ/2), pitch λ / sin θ (not Parkin's, see docs/conventions.md and FiniteScrew::rodrigues_screw).
 // (0, λ/2 n) for a translation, 0 for the identity; infinite at a half turn.
 DualVector half_tangent_screw(const FiniteScrew& s);
 // The finite screw of a screw tan(θ̂/2) ŝ (SCREWAXIS2's last step): θ = 2 atan|s|,

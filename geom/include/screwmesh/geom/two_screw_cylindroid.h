@@ -1,11 +1,11 @@
 #pragma once
 // TwoScrewCylindroid: the 2-system spanned by two screws S_A, S_B and the cylindroid its axes rule
-// (Perez Gracia ch. 3, eqs. (3.1)-(3.24), with the ERRATA corrections of eqs. 3.11, 3.13, 3.18,
+// (Perez Gracia ch. 3, eqs. (3.1)-(3.24), with the docs/conventions.md corrections of eqs. 3.11, 3.13, 3.18,
 // 3.24). Angles in radians, lengths and pitches in the input's unit.
 //
 // Frames. The "A frame" has its origin at the foot of the common normal on S_A, X = s_A,
 // Z = unit(s_A × s_B) along the common normal and Y = Z × X; the orientation angle θ of a
-// generator is measured from s_A about Z (eq. 3.15 with θ_A = z_A = 0). The principal frame (ERRATA
+// generator is measured from s_A about Z (eq. 3.15 with θ_A = z_A = 0). The principal frame (docs/conventions.md
 // "Perez Gracia's principal frame") has the same Z, X = s_A rotated by σ/2 about Z (the
 // minimum-pitch principal axis), Y the maximum-pitch principal axis, origin at foot_a + z0 Z.
 #include <array>
@@ -28,7 +28,7 @@ struct TwoScrewCylindroid {
   Vec3 foot_a, foot_b;       // feet of the common normal on S_A and S_B
   double delta = 0.0;        // δ ∈ (0, π): angle from s_A to s_B about Z
   double d = 0.0;            // distance along Z from S_A to S_B (signed; eq. 3.10's d = z_B − z_A)
-  double sigma = 0.0;        // σ ∈ (−π, π], ERRATA atan2 form of eq. (3.13); σ/2 locates X
+  double sigma = 0.0;        // σ ∈ (−π, π], docs/conventions.md atan2 form of eq. (3.13); σ/2 locates X
   double amplitude = 0.0;    // A ≥ 0 of eq. (3.12) = (P_max − P_min)/2
   double z0 = 0.0;           // eq. (3.20): the centre's distance from foot_a along Z
   double pitch_max = 0.0;    // eq. (3.16)

@@ -13,7 +13,7 @@ namespace screwmesh::raytrace {
 class Device {
  public:
   // The process's device, made on first use: "verbose=0" with SCREWMESH_EMBREE_CONFIG appended.
-  // No "threads=" by default: that would cap TBB for the whole process (STACK.md).
+  // No "threads=" by default: that would cap TBB for the whole process (docs/dependencies.md).
   // Throws InputError("SCREWMESH_EMBREE_CONFIG", …) as Device(config, source) does.
   static const Device& process();
 

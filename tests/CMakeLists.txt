@@ -24,6 +24,12 @@ add_test(NAME report_browser COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/cli/report
 set_tests_properties(report_browser PROPERTIES TIMEOUT 600)
 # Data flows one way: no module includes one above it (docs/architecture.md).
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
+# The repository stands alone: no file names a path or document outside it (docs/cli.md …).
+add_test(NAME self_contained COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_self_contained.sh ${PROJECT_SOURCE_DIR})
+# The README's table of what the samples produce is what they produce (scripts/sample-table).
+add_test(NAME readme_samples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_samples.sh
+         $<TARGET_FILE:screwmesh> ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_samples PROPERTIES TIMEOUT 300 LABELS samples)
 # Suites of the optional modules, once their library exists.
 foreach(suite mesh export raytrace figures pipeline)
   if(TARGET screwmesh_${suite})

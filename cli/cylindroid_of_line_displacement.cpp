@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "screwmesh/core/angle_units.h"
 #include "read_task.h"
 #include "subcommands.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
@@ -11,7 +12,6 @@
 namespace screwmesh::cli {
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
 constexpr long long kMaxGenerators = 100000;
 
 // The α (radians) of the generators the input asks for: "alphas" (degrees, each in [−180, 180])
@@ -28,7 +28,7 @@ std::vector<double> requested_alphas(const json& in) {
     for (std::size_t i = 0; i < a.size(); ++i) {
       const double deg = read_number(a[i], index_path("alphas", i));
       if (std::abs(deg) > 180.0) throw core::InputError(index_path("alphas", i), "outside [-180, 180] degrees");
-      out.push_back(deg / kDeg);
+      out.push_back(deg / core::kDegreesPerRadian);
     }
   }
   if (in.contains("samples")) {
@@ -48,8 +48,8 @@ geom::Screw generator_screw(const geom::FiniteScrewCylindroid& f, double alpha) 
 // A generator as a contract `screw` (Parkin pitch) and `displacement` at once.
 json generator_json(const geom::FiniteScrewCylindroid& f, double alpha) {
   json g = to_json(generator_screw(f, alpha));
-  g["alpha_deg"] = alpha * kDeg;
-  g["angle_deg"] = f.angle(alpha) * kDeg;
+  g["alpha_deg"] = alpha * core::kDegreesPerRadian;
+  g["angle_deg"] = f.angle(alpha) * core::kDegreesPerRadian;
   g["translation"] = f.slide(alpha);
   g["nodal_point"] = to_json(f.nodal_point(alpha));
   return g;
@@ -79,16 +79,16 @@ json finite_screw_cylindroid_json(const geom::FiniteScrewCylindroid& f, const st
   const auto central = f.central_alphas();
   const geom::Screw axis_max = generator_screw(f, central[0]), axis_min = generator_screw(f, central[1]);
   out["principal_axes"] = json::array({to_json(axis_max), to_json(axis_min)});
-  out["principal_alphas_deg"] = json::array({central[0] * kDeg, central[1] * kDeg});
+  out["principal_alphas_deg"] = json::array({central[0] * core::kDegreesPerRadian, central[1] * core::kDegreesPerRadian});
   out["pitch_max"] = axis_max.pitch;
   out["pitch_min"] = axis_min.pitch;
   out["ends"] = json::array({to_json(f.end_point(0)), to_json(f.end_point(1))});
-  out["ends_alpha_deg"] = json::array({f.alpha_y1() * kDeg, f.alpha_y2() * kDeg});
+  out["ends_alpha_deg"] = json::array({f.alpha_y1() * core::kDegreesPerRadian, f.alpha_y2() * core::kDegreesPerRadian});
   out["ends_y"] = json::array({f.y1(), f.y2()});
   out["y_mid"] = f.y_mid();
   out["d"] = f.d();
   out["h"] = f.h();
-  out["beta_deg"] = f.beta() * kDeg;
+  out["beta_deg"] = f.beta() * core::kDegreesPerRadian;
   out["basis"] = {{"alpha_0", to_json(f.basis_alpha_0())}, {"alpha_pi", to_json(f.basis_alpha_pi())}};
   out["sticher_frame"] = to_json(f.sticher_to_world());
   if (pencil)

@@ -2,6 +2,7 @@
 // ch. 3), its principal axes and principal frame.
 #include <cmath>
 
+#include "screwmesh/core/angle_units.h"
 #include "read_task.h"
 #include "subcommands.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
@@ -9,7 +10,6 @@
 namespace screwmesh::cli {
 
 namespace {
-constexpr double kDeg = 180.0 / M_PI;
 constexpr int kMaxSamples = 100000;
 
 int read_samples(const json& in) {
@@ -36,10 +36,10 @@ json two_screw_cylindroid_json(const geom::TwoScrewCylindroid& c, int samples) {
   out["pitch_max"] = c.pitch_max;
   out["pitch_min"] = c.pitch_min;
   out["ends"] = json::array({to_json(c.ends()[0]), to_json(c.ends()[1])});
-  out["sigma_deg"] = c.sigma * kDeg;
+  out["sigma_deg"] = c.sigma * core::kDegreesPerRadian;
   out["z0"] = c.z0;
   out["principal_frame"] = to_json(c.principal_frame);
-  out["delta_deg"] = c.delta * kDeg;
+  out["delta_deg"] = c.delta * core::kDegreesPerRadian;
   out["d"] = c.d;
   out["feet"] = json::array({to_json(c.foot_a), to_json(c.foot_b)});
   if (c.kind == geom::CylindroidKind::pencil)
@@ -50,7 +50,7 @@ json two_screw_cylindroid_json(const geom::TwoScrewCylindroid& c, int samples) {
     for (int k = 0; k < samples; ++k) {
       const double theta = 0.5 * c.sigma + M_PI * k / samples;
       json g = to_json(c.generator(theta));
-      g["theta_deg"] = theta * kDeg;
+      g["theta_deg"] = theta * core::kDegreesPerRadian;
       gens.push_back(std::move(g));
     }
     out["generators"] = std::move(gens);

@@ -3,14 +3,13 @@
 // screw it gives.
 #include <cmath>
 
+#include "screwmesh/core/angle_units.h"
 #include "screwmesh/geom/generator_combination.h"
 #include "subcommands.h"
 
 namespace screwmesh::cli {
 
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 // Two numbers at path, as an array.
 std::array<double, 2> read_pair(const json& j, const std::string& path) {
@@ -29,7 +28,7 @@ json combine_generators_json(const geom::FiniteScrewCylindroid& f, const json& c
     const auto deg = read_pair(c["alphas"], child_path(p, "alphas"));
     for (int i = 0; i < 2; ++i) {
       if (std::abs(deg[i]) > 180.0) throw core::InputError(index_path(child_path(p, "alphas"), i), "outside [-180, 180] degrees");
-      alpha[i] = deg[i] / kDeg;
+      alpha[i] = deg[i] / core::kDegreesPerRadian;
     }
   } else {
     // e = tan(α/2) / sin β (eq. 20), so α = 2 atan(e sin β)
@@ -44,16 +43,16 @@ json combine_generators_json(const geom::FiniteScrewCylindroid& f, const json& c
   } catch (const core::InputError& e) {
     throw rerooted(e, p, "mu");
   }
-  return {{"alphas_deg", {alpha[0] * kDeg, alpha[1] * kDeg}},
+  return {{"alphas_deg", {alpha[0] * core::kDegreesPerRadian, alpha[1] * core::kDegreesPerRadian}},
           {"slope", g.slope},
-          {"alpha_deg", g.alpha * kDeg},
+          {"alpha_deg", g.alpha * core::kDegreesPerRadian},
           {"normalising_factor", g.normalising_factor},
           {"direction", to_json(g.direction)},
           {"point", to_json(g.point)},
           {"translation", g.translation},
           {"pitch", g.pitch},
-          {"angle_deg", g.angle * kDeg},
-          {"angle_from_pitch_deg", number_or_null(g.angle_from_pitch * kDeg)}};
+          {"angle_deg", g.angle * core::kDegreesPerRadian},
+          {"angle_from_pitch_deg", number_or_null(g.angle_from_pitch * core::kDegreesPerRadian)}};
 }
 
 }  // namespace screwmesh::cli

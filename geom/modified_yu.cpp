@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "screwmesh/geom/bennett_tetrahedron.h"
 #include "screwmesh/geom/common_normal.h"
 
 namespace screwmesh::geom {
@@ -14,17 +15,10 @@ Vec3 ModifiedYu::moving_vertex() const {
   return {b * std::cos(0.5 * kappa), -b * std::sin(0.5 * kappa), 0.5 * c};
 }
 
+// Eqs. (4.18)-(4.19) are the Bennett tetrahedron's axes of the same four numbers.
 RRDyad ModifiedYu::dyad() const {
-  const double s = std::sin(0.5 * kappa), k = std::cos(0.5 * kappa);
-  // eq. (4.18)
-  const Vec3 g(2 * b * c * s, 2 * b * c * k, 4 * a * b * k * s);
-  const Vec3 g0(b * k * (4 * a * a * s * s + c * c), -b * s * (4 * a * a * k * k + c * c),
-                2 * a * b * c * (k * k - s * s));
-  // eq. (4.19)
-  const Vec3 w(-2 * a * c * s, 2 * a * c * k, 4 * a * b * k * s);
-  const Vec3 w0(-a * k * (4 * b * b * s * s + c * c), -a * s * (4 * b * b * k * k + c * c),
-                2 * a * b * c * (k * k - s * s));
-  return {Line::from_plucker(g, g0), Line::from_plucker(w, w0)};
+  const BennettTetrahedron t{a, b, c, kappa};
+  return {t.fixed_axis(), t.moving_axis()};
 }
 
 ModifiedYu ModifiedYu::partner() const {

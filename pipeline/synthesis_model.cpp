@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "screwmesh/core/angle_units.h"
 #include "model_scale.h"
 #include "kit_model.h"
 #include "model_stages.h"
@@ -27,7 +28,6 @@ namespace screwmesh::pipeline {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 const figures::FigurePalette kPalette;  // the parts' colours, as the figures show them
 
 geom::Line scaled(const geom::Line& l, double k) { return {l.direction, k * l.moment}; }
@@ -55,7 +55,7 @@ std::string design_words(const geom::LinkDesign& d) {
            core::short_number(d.offset[k]) + " mm, side " + (d.pin_side[k] > 0 ? "+" : "-") + "; link " +
            std::to_string(k + 1) + ": " +
            (r.reach > 0 ? "cranked, reach " + core::short_number(r.reach) + " mm, turns " +
-                              core::short_number(r.turn_start / kDeg) + "/" + core::short_number(r.turn_end / kDeg) +
+                              core::short_number(r.turn_start / core::kRadiansPerDegree) + "/" + core::short_number(r.turn_end / core::kRadiansPerDegree) +
                               " deg, lifts " + core::short_number(r.lift_start) + "/" + core::short_number(r.lift_end) + " mm"
                         : std::string("straight"));
   }
@@ -70,13 +70,13 @@ AssemblyReport clearance_report(const geom::LinkDesignResult& found) {
   r.full_turn = c.full_turn;
   double widest = -1.0;
   for (const auto& f : c.free_ranges) {
-    r.collision_free_ranges_deg.push_back({f[0] / kDeg, f[1] / kDeg});
-    if (f[1] - f[0] > widest) { widest = f[1] - f[0]; r.input_angle_deg = 0.5 * (f[0] + f[1]) / kDeg; }
+    r.collision_free_ranges_deg.push_back({f[0] / core::kRadiansPerDegree, f[1] / core::kRadiansPerDegree});
+    if (f[1] - f[0] > widest) { widest = f[1] - f[0]; r.input_angle_deg = 0.5 * (f[0] + f[1]) / core::kRadiansPerDegree; }
   }
   if (c.full_turn) r.input_angle_deg = 0.0;
   if (std::isfinite(c.least.gap)) {
     r.min_clearance_mm = c.least.gap;
-    r.min_clearance_at_deg = c.least.theta / kDeg;
+    r.min_clearance_at_deg = c.least.theta / core::kRadiansPerDegree;
     r.min_clearance_links = {c.least.links[0] + 1, c.least.links[1] + 1};
   }
   r.joint_clearance_mm = found.layout.sizes.clearance;
@@ -193,7 +193,7 @@ std::optional<LinkageMotion> linkage_motion(const mesh::BennettLinkParts& links,
   const int steps = std::max(1, int(std::ceil(range[1] - range[0] - 1e-9)));
   for (int k = 0; k <= steps; ++k) {
     const double deg = range[0] + (range[1] - range[0]) * k / steps;
-    const auto axes = linkage.at(linkage.reference_angle + deg * kDeg).axes;
+    const auto axes = linkage.at(linkage.reference_angle + deg * core::kRadiansPerDegree).axes;
     std::array<geom::RigidTransform, 4> pose;
     for (int i = 0; i < 4; ++i) pose[i] = mesh::link_motion(links, i, axes);
     motion.theta_deg.push_back(deg);
@@ -280,12 +280,12 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
     for (const auto& r : sweep.collision_free_ranges_deg)
       for (const double turn : {-360.0, 0.0, 360.0}) inside |= angle_deg + turn >= r[0] && angle_deg + turn <= r[1];
     if (!inside) {
-      const std::string hits = colliding_at(links, l.linkage, angle_deg * kDeg);
+      const std::string hits = colliding_at(links, l.linkage, angle_deg * core::kRadiansPerDegree);
       if (!hits.empty())
         throw InvalidMeshError("assembly_angle_deg: at " + core::short_number(angle_deg) + " deg " + hits + " interpenetrate");
     }
   }
-  const geom::BennettPose assembled = l.linkage.at(l.linkage.reference_angle + angle_deg * kDeg);
+  const geom::BennettPose assembled = l.linkage.at(l.linkage.reference_angle + angle_deg * core::kRadiansPerDegree);
   const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<core::TriangleMesh, 4>{};
   add_solids(m, options, pose, l.size, cylindroid_solid, links, posed);
   if (wants(options, "assembly")) {

@@ -18,10 +18,6 @@ struct RigidTransform {
   static RigidTransform translation_along(const Vec3& direction, double distance) {
     return {Mat3::Identity(), distance * direction};
   }
-  // From a 4×4 homogeneous matrix, unchecked.
-  static RigidTransform from_matrix(const Mat4& m) {
-    return {m.topLeftCorner<3, 3>(), m.topRightCorner<3, 1>()};
-  }
   // From a 4×4 matrix given by a user: refuses (InputError naming "m") a matrix with a
   // non-finite entry, a last row other than [0,0,0,1], R not orthonormal within tol (max-norm of
   // RᵀR − I), or det R < 0. An accepted R is projected onto the nearest rotation.

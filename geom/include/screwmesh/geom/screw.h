@@ -12,8 +12,6 @@ struct Screw {
   static Screw from_point_direction(const Vec3& point, const Vec3& direction, double pitch) {
     return {Line::from_point_direction(point, direction), pitch};
   }
-  // The screw of a dual vector with s ≠ 0 (its AXISCREW line and pitch; magnitude dropped).
-  static Screw from_dual_vector(const DualVector& s) { return {s.axis(), s.pitch()}; }
   // k (d, m + p d).
   DualVector dual_vector(double magnitude = 1.0) const {
     return DualVector::from_axis_pitch(axis, pitch, magnitude);

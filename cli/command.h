@@ -24,7 +24,9 @@ struct Flag {
 };
 
 // How a subcommand takes its arguments.
-enum class Arity { one_input, many_inputs, optional_inputs };
+// own_arguments: every argument after the subcommand's name is handed over in inputs, for the
+// subcommand to read (sweep, whose forms take different options); `inputs` is then its usage.
+enum class Arity { one_input, many_inputs, optional_inputs, own_arguments };
 
 struct Command {
   std::string_view name;

@@ -21,6 +21,8 @@ std::span<const Command> commands() {
        false, run_cylindroid},
       {"synth", "three-position synthesis of spatial RR dyads (the Bennett linkage)", Arity::one_input,
        false, run_synth},
+      {"sweep", "a design study: one result a line for many tasks, sharded, resumable; merge, summary",
+       Arity::own_arguments, false, run_sweep_command, sweep_usage()},
   };
   return table;
 }

@@ -36,6 +36,11 @@ std::vector<std::unique_ptr<Bound>> bind_subcommands(CLI::App& app) {
     auto b = std::make_unique<Bound>();
     b->cmd = &c;
     b->sub = app.add_subcommand(std::string(c.name), std::string(c.summary));
+    if (c.arity == Arity::own_arguments) {  // the subcommand reads the rest itself
+      b->sub->prefix_command()->footer(std::string(c.inputs));
+      bound.push_back(std::move(b));
+      continue;
+    }
     auto* opt = b->sub->add_option("inputs", b->inv.inputs, std::string(c.inputs) + ", or - for standard input");
     if (c.arity == Arity::one_input) opt->expected(1)->required();
     if (c.arity == Arity::many_inputs) opt->expected(1, -1)->required();
@@ -73,6 +78,7 @@ std::string unknown_subcommand(const std::string& given) {
 int dispatch(const std::vector<std::unique_ptr<Bound>>& bound) {
   for (const auto& b : bound) {
     if (!b->sub->parsed()) continue;
+    if (b->cmd->arity == screwmesh::cli::Arity::own_arguments) b->inv.inputs = b->sub->remaining();
     try {
       return b->cmd->run(b->inv);
     } catch (const screwmesh::core::InputError& e) {

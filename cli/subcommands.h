@@ -41,6 +41,11 @@ json compute_synth(const json& in);
 json synthesis_json(const geom::RRSynthesis& r);
 int run_synth(const Invocation& inv);
 
+// screwmesh sweep TASKS --out RESULTS [--shard K/N] [--what …], --random N --seed S, merge,
+// summary: a design study over many tasks (cmd_sweep.cpp, docs/sweeps.md); its usage text.
+int run_sweep_command(const Invocation& inv);
+std::string_view sweep_usage();
+
 // screwmesh check FILE... [--print]: {"files": [{path, triangles, closed, manifold, outward,
 // self_intersecting, volume, valid, …}]}, with --print each file's "print" (mesh::analyze_print);
 // exit 0 when all are valid, 3 otherwise, 2 when a file cannot be read (nothing is printed then).

@@ -14,6 +14,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(SCREWMESH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SCREWMESH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SCREWMESH_BUILD_FUZZ "Build the libFuzzer target (needs clang++) and its bounded test" ON)
+option(SCREWMESH_BUILD_PYTHON "Build the Python module screwmesh (pybind11, python/)" ON)
+# The Python module is a shared object that links the static libraries, so they are compiled
+# position-independent; the run writes the same bytes either way (docs/python.md, "Building").
+if(SCREWMESH_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/Warnings.cmake)
 include(cmake/ScrewmeshModule.cmake)
@@ -33,6 +39,9 @@ foreach(module export raytrace figures pipeline)
   endif()
 endforeach()
 add_subdirectory(cli)
+if(SCREWMESH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SCREWMESH_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,7 @@
 // screwmesh check FILE... (or - for standard input): the validity of mesh files (CONTRACT.md), and
 // with --print their printability. Every file is read before any output, so that an unreadable
 // file gives exit 2 and one error line, not a partial report.
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -61,20 +62,24 @@ int run_check(const Invocation& inv) {
   meshes.reserve(inv.inputs.size());
   for (const auto& path : inv.inputs)  // InputError(path) → exit 2
     meshes.push_back(path == "-" ? export_::import_mesh_bytes(standard_input(), "-") : export_::import_mesh(path));
+  const json files = check_json(meshes, inv.inputs, inv.print);
+  std::cout << dumped(json{{"files", files}}) << '\n';
+  const bool all_valid = std::all_of(files.begin(), files.end(), [](const json& f) { return f["valid"] == true; });
+  return all_valid ? 0 : 3;
+}
+
+json check_json(const std::vector<core::TriangleMesh>& meshes, const std::vector<std::string>& paths, bool print) {
   json files = json::array();
-  bool all_valid = true;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     const mesh::MeshValidity v = mesh::check_mesh(meshes[i]);
-    all_valid = all_valid && v.valid;
-    files.push_back(mesh_validity_json(inv.inputs[i], v));
+    files.push_back(mesh_validity_json(paths[i], v));
     // A mesh with an index out of range or a coordinate not finite cannot be measured: "print": null.
-    if (inv.print)
+    if (print)
       files.back()["print"] = v.bad_indices == 0 && v.non_finite_vertices == 0
                                   ? print_analysis_json(mesh::analyze_print(meshes[i]))
                                   : json(nullptr);
   }
-  std::cout << dumped(json{{"files", files}}) << '\n';
-  return all_valid ? 0 : 3;
+  return files;
 }
 
 }  // namespace screwmesh::cli

@@ -13,12 +13,10 @@ namespace screwmesh::cli {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 // spec → pipeline → files, all staged; the manifest lists what was written (CONTRACT.md).
-JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir, const JobProgress& progress) {
-  JobOutcome o{spec_path, out_dir, 0, "", 0, 0};
-  const json spec_json = read_json_input(spec_path);
+JobOutcome run_spec_json(const json& spec_json, const std::string& spec_name, const fs::path& out_dir,
+                         const JobProgress& progress) {
+  JobOutcome o{spec_name, out_dir, 0, "", 0, 0};
   const RunSpec spec = parse_run_spec(spec_json);
   fs::create_directories(out_dir);
   pipeline::JobFiles files;
@@ -43,12 +41,10 @@ JobOutcome run_stages(const std::string& spec_path, const fs::path& out_dir, con
   return o;
 }
 
-}  // namespace
-
 JobOutcome run_job(const std::string& spec_path, const fs::path& out_dir, const JobProgress& progress) {
   JobOutcome o;
   try {
-    o = run_stages(spec_path, out_dir, progress);
+    o = run_spec_json(read_json_input(spec_path), spec_path, out_dir, progress);
   } catch (const core::InputError& e) {
     o = {spec_path, out_dir, 2, e.what(), 0, 0};
   } catch (const pipeline::InvalidMeshError& e) {

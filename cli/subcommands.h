@@ -4,6 +4,7 @@
 #include "json_io.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/core/input_error.h"
+#include "screwmesh/core/triangle_mesh.h"
 #include "screwmesh/geom/rr_synthesis.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 
@@ -50,5 +51,8 @@ std::string_view sweep_usage();
 // self_intersecting, volume, valid, …}]}, with --print each file's "print" (mesh::analyze_print);
 // exit 0 when all are valid, 3 otherwise, 2 when a file cannot be read (nothing is printed then).
 int run_check(const Invocation& inv);
+// check's "files" entries for meshes read from paths (named as given), each with "print" when
+// print is set (the Python module's check).
+json check_json(const std::vector<core::TriangleMesh>& meshes, const std::vector<std::string>& paths, bool print);
 
 }  // namespace screwmesh::cli

@@ -63,3 +63,17 @@ endif()
 if(TARGET export_tests AND TARGET screwmesh_lib3mf)
   target_link_libraries(export_tests PRIVATE screwmesh_lib3mf PkgConfig::LIBZIP)
 endif()
+# The Python module's pytest suite (issue 29, tests/python, docs/python.md) on the build tree's
+# package; python_install builds a wheel with pip into a fresh venv and imports it from outside
+# the checkout (slow: labelled).
+if(TARGET screwmesh_python)
+  set(python_test_env PYTHONPATH=${CMAKE_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
+      SCREWMESH_EXE=$<TARGET_FILE:screwmesh> SCREWMESH_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+      SCREWMESH_BUILD_DIR=${CMAKE_BINARY_DIR})
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -m "not install"
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_install COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -m install
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT "${python_test_env}" LABELS python TIMEOUT 600)
+  set_tests_properties(python_install PROPERTIES ENVIRONMENT "${python_test_env}" LABELS "python;slow" TIMEOUT 1200)
+endif()

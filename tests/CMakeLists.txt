@@ -50,6 +50,8 @@ endif()
 add_test(NAME slice_print COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slice_print.sh $<TARGET_FILE:screwmesh>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(slice_print PROPERTIES SKIP_RETURN_CODE 77 LABELS slicer TIMEOUT 600)
+# Sweeps sharded on GNU parallel, a Slurm job array and Dask, merged to one run's bytes (issue 32).
+add_subdirectory(sweep)
 if(SCREWMESH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -97,7 +97,7 @@ json report_json(const pipeline::Report& r) {
 json manifest_json(const pipeline::JobFiles& files) {
   json outputs = json::array(), figures = json::array();
   for (const pipeline::MeshOutput& m : files.meshes)
-    outputs.push_back({{"path", m.path.string()}, {"part", m.part}, {"format", std::string(export_::format_name(m.format))},
+    outputs.push_back({{"path", m.path.string()}, {"part", m.part}, {"format", m.format_label.empty() ? std::string(export_::format_name(m.format)) : m.format_label},
                        {"triangles", m.triangles}, {"valid", true}});
   for (const pipeline::FigureOutput& f : files.figures)
     figures.push_back({{"path", f.path.string()}, {"width", f.width}, {"height", f.height}});

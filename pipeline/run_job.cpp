@@ -7,6 +7,7 @@
 
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/export/write_mesh.h"
+#include "screwmesh/export/write_mjcf.h"
 #include "screwmesh/export/write_motion_glb.h"
 #include "screwmesh/export/write_part_files.h"
 #include "screwmesh/figures/figure_presets.h"
@@ -39,6 +40,8 @@ void require_valid(const Model& model) {
   std::vector<const core::Part*> all;
   for (const auto* list : {&model.parts, &model.assembly})
     for (const core::Part& p : *list) all.push_back(&p);
+  if (model.mjcf)
+    for (const export_::MjcfLink& l : model.mjcf->links) all.push_back(&l.part);
   std::vector<std::string> why(all.size());
   tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) { why[i] = invalidity(*all[i]); });
   for (const std::string& w : why)
@@ -59,7 +62,23 @@ MeshOutput motion_stage(const LinkageMotion& motion, const fs::path& root, core:
   }
   const fs::path path = root / "motion.glb";
   return {fs::relative(path, root), "motion", export_::MeshFormat::glb,
-          export_::write_motion_glb(motion.links, keys, "cycle", path, out)};
+          export_::write_motion_glb(motion.links, keys, "cycle", path, out), ""};
+}
+
+// DIR/mujoco/linkage.xml and its meshes: the meshes as parts mjcf-link-1 …, the model as part
+// "mjcf" of format "mjcf" with the triangles of the meshes it names.
+std::vector<MeshOutput> mjcf_stage(const export_::MjcfLinkage& model, const fs::path& root, core::AtomicOutput& out) {
+  const fs::path dir = root / "mujoco";
+  fs::create_directories(dir);
+  const export_::MjcfFiles files = export_::write_mjcf(model, dir, out);
+  std::vector<MeshOutput> rows;
+  std::size_t triangles = 0;
+  for (const export_::WrittenFile& w : files.meshes) {
+    rows.push_back({fs::relative(w.path, root), "mjcf-" + w.part, w.format, w.triangles, ""});
+    triangles += w.triangles;
+  }
+  rows.push_back({fs::relative(files.xml, root), "mjcf", export_::MeshFormat::stl_binary, triangles, "mjcf"});
+  return rows;
 }
 
 // Every solid checked, then written in every format, and the linkage's motion.
@@ -68,14 +87,16 @@ std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const f
   core::AtomicOutput out;
   std::vector<MeshOutput> rows;
   for (const auto& w : export_::write_part_files(model.parts, root, job.formats, out))
-    rows.push_back({fs::relative(w.path, root), w.part, w.format, w.triangles});
+    rows.push_back({fs::relative(w.path, root), w.part, w.format, w.triangles, ""});
   if (!model.assembly.empty()) {
     for (const export_::MeshFormat f : job.formats) {
       const fs::path path = root / export_::file_name("assembly", f);
-      rows.push_back({fs::relative(path, root), "assembly", f, export_::write_mesh(model.assembly, path, f, out)});
+      rows.push_back({fs::relative(path, root), "assembly", f, export_::write_mesh(model.assembly, path, f, out), ""});
     }
   }
   if (model.motion) rows.push_back(motion_stage(*model.motion, root, out));
+  if (model.mjcf)
+    for (MeshOutput& r : mjcf_stage(*model.mjcf, root, out)) rows.push_back(std::move(r));
   out.commit();
   return rows;
 }

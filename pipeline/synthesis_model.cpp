@@ -7,6 +7,7 @@
 #include "screwmesh/core/angle_units.h"
 #include "model_scale.h"
 #include "kit_model.h"
+#include "mjcf_model.h"
 #include "model_stages.h"
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/bennett_linkage.h"
@@ -219,8 +220,8 @@ void add_solids(Model& m, const ModelOptions& options, const geom::BennettPose& 
       for (auto& p : link_parts(links.links)) m.parts.push_back(std::move(p));
     } else if (solid == "assembly") {
       m.assembly = link_parts(posed);
-    } else if (solid == "kit") {
-      // made beside the links' design (kit_model)
+    } else if (solid == "kit" || solid == "mjcf") {
+      // made beside the links' design (kit_model), and from the links (mjcf_model)
     } else {
       throw core::InputError("solids", "\"" + solid + "\" needs a cylindroid task");
     }
@@ -238,7 +239,7 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
   const mesh::RuledSurface surface = cylindroid_of(syn.cylindroid, l.scale, 1.5 * l.size);
 
   const bool want_links = wants(options, "links") || wants(options, "assembly") || options.links_shown ||
-                          wants(options, "print") || wants(options, "kit");
+                          wants(options, "print") || wants(options, "kit") || wants(options, "mjcf");
   mesh::BennettLinkParts links;
   AssemblyReport sweep;
   core::TriangleMesh cylindroid_solid;
@@ -293,6 +294,7 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
     m.report.assembly = sweep;
   }
   if (want_links) m.motion = linkage_motion(links, l.linkage, sweep);
+  if (wants(options, "mjcf")) m.mjcf = mjcf_linkage(links, options);
   add_figures(m, syn, l, surface, links, posed, assembled, options.chordal_error_mm);
   return m;
 }

@@ -4,7 +4,8 @@ namespace screwmesh::pipeline {
 
 const std::vector<TaskKind>& task_kinds() {
   static const std::vector<std::string_view> kSynthesis = {"cylindroid", "tetrahedron",      "tetrahedron-frame", "links",
-                                                           "assembly",   "print",            "clearance-coupon",  "kit"};
+                                                           "assembly",   "print",            "clearance-coupon",  "kit",
+                                                           "mjcf"};
   static const std::vector<std::string_view> kCylindroid = {"cylindroid", "cylindroid-strings", "clearance-coupon"};
   static const std::vector<TaskKind> kinds = {
       {"positions", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly", "print", "clearance-coupon"}},
@@ -18,7 +19,7 @@ const std::vector<TaskKind>& task_kinds() {
 const std::vector<std::string_view>& solid_names() {
   static const std::vector<std::string_view> names = {"cylindroid", "cylindroid-strings", "tetrahedron",
                                                       "tetrahedron-frame", "links", "assembly", "print",
-                                                      "clearance-coupon", "kit"};
+                                                      "clearance-coupon", "kit", "mjcf"};
   return names;
 }
 

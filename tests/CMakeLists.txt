@@ -52,6 +52,18 @@ add_test(NAME slice_print COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slice_print.s
 set_tests_properties(slice_print PROPERTIES SKIP_RETURN_CODE 77 LABELS slicer TIMEOUT 600)
 # Sweeps sharded on GNU parallel, a Slurm job array and Dask, merged to one run's bytes (issue 32).
 add_subdirectory(sweep)
+# Solid mjcf in MuJoCo itself (issue 30, tests/mujoco): libmujoco-dev's own CMake config names
+# an include folder Debian does not ship (libqhull_r), so the header and library are found by
+# hand. Without MuJoCo the test is still registered, and fails saying so (scripts/setup installs it).
+find_path(SCREWMESH_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(SCREWMESH_MUJOCO_LIBRARY mujoco)
+if(SCREWMESH_MUJOCO_INCLUDE_DIR AND SCREWMESH_MUJOCO_LIBRARY AND TARGET screwmesh_pipeline)
+  screwmesh_test_suite(mujoco_tests mujoco screwmesh_pipeline)
+  target_include_directories(mujoco_tests SYSTEM PRIVATE ${SCREWMESH_MUJOCO_INCLUDE_DIR})
+  target_link_libraries(mujoco_tests PRIVATE ${SCREWMESH_MUJOCO_LIBRARY} nlohmann_json::nlohmann_json)
+else()
+  add_test(NAME mujoco.missing COMMAND sh -c "echo 'MuJoCo (libmujoco-dev) is not installed: the mjcf model cannot be checked (scripts/setup installs it)' >&2; exit 1")
+endif()
 if(SCREWMESH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()

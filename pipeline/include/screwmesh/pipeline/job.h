@@ -44,6 +44,7 @@ struct MeshOutput {
   std::string part;
   export_::MeshFormat format;
   std::size_t triangles = 0;
+  std::string format_label;  // when not empty, the manifest's format instead of format's name ("mjcf")
 };
 struct FigureOutput {
   std::filesystem::path path;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "screwmesh/core/part.h"
+#include "screwmesh/export/write_mjcf.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/geom/rigid_transform.h"
 #include "screwmesh/geom/rr_synthesis.h"
@@ -89,6 +90,7 @@ struct LinkageMotion {
 struct Model {
   Report report;
   std::optional<LinkageMotion> motion;  // synthesis tasks whose links are made
+  std::optional<export_::MjcfLinkage> mjcf;  // solid mjcf: the linkage for MuJoCo (mujoco/linkage.xml)
   std::vector<core::Part> parts;     // the solids, in millimetres, each checked and exported alone
   std::vector<core::Part> assembly;  // when not empty: parts checked and exported together as "assembly"
   std::vector<core::Part> placed;    // parts already turned to print (the kit): the print stage sets them on the bed

@@ -18,6 +18,7 @@
 #include "job.h"
 #include "output_folder.h"
 #include "run_progress.h"
+#include "screwmesh/core/input_error.h"
 #include "subcommands.h"
 #include "worker_process.h"
 
@@ -118,6 +119,8 @@ int interrupted(int signal, const fs::path& dir) {
 int run_run(const Invocation& inv) {
   // From here until the commit's point of no return a held signal undoes the run (worker_process.h).
   const HeldSignals held;
+  // std::filesystem cannot make "" absolute, and would say only that.
+  if (inv.out_dir.empty()) throw core::InputError("--out", "is empty: name the output folder");
   std::vector<std::string> specs = inv.inputs;
   if (specs.empty()) specs.push_back(default_spec_path());
   const bool batch = specs.size() > 1;

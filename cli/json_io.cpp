@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "json_stop.h"
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/geom/vec.h"
 
@@ -58,20 +60,45 @@ json parse_json(const std::string& text, const std::string& source) {
   } catch (const json::parse_error& e) {
     throw InputError(source, "malformed JSON at byte " + std::to_string(e.byte));
   } catch (const json::out_of_range&) {
-    throw InputError(source, "a number is out of the range of a double");
+    // The lexer refuses the number before a reader sees it: find its field by parsing again.
+    const JsonStop at = json_stop(text);
+    const std::string shown = at.token.size() <= 24 ? at.token : "a number of " + std::to_string(at.token.size()) + " characters";
+    throw InputError(at.path.empty() ? source : at.path,
+                     shown + " is out of range (every number must be at most 1e15 in magnitude)");
   }
 }
 
-json read_json_input(const std::string& file) {
-  std::stringstream buf;
-  if (file == "-") {
-    buf << std::cin.rdbuf();
-  } else {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file, "cannot open input file");
-    buf << in.rdbuf();
+namespace {
+// "(4 MiB)": the limit as a person reads it.
+const std::string kLimitText = std::to_string(kMaxJsonInputBytes) + " bytes (" + std::to_string(kMaxJsonInputBytes >> 20) + " MiB)";
+
+// All of `in`, refused once it holds more than kMaxJsonInputBytes (a 200 MB spec took 3.5 GB to
+// parse): a spec is a few kilobytes.
+std::string bounded_text(std::istream& in, const std::string& source) {
+  std::string text;
+  char chunk[65536];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, std::size_t(in.gcount()));
+    if (text.size() > kMaxJsonInputBytes)
+      throw InputError(source, "holds more than " + kLimitText + ", the most a JSON input may hold");
   }
-  return parse_json(buf.str(), file == "-" ? "<stdin>" : file);
+  return text;
+}
+}  // namespace
+
+json read_json_input(const std::string& file) {
+  if (file == "-") return parse_json(bounded_text(std::cin, "<stdin>"), "<stdin>");
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::is_directory(status)) throw InputError(file, "is a folder, not a JSON file");
+  if (std::filesystem::is_regular_file(status)) {
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (!ec && size > kMaxJsonInputBytes)
+      throw InputError(file, "is " + std::to_string(size) + " bytes; a JSON input may be at most " + kLimitText);
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, "cannot open input file");
+  return parse_json(bounded_text(in, file), file);
 }
 
 std::string dumped(const json& j, int indent) { return j.dump(indent, ' ', false, json::error_handler_t::replace); }

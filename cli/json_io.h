@@ -1,6 +1,7 @@
 #pragma once
 // Reading the contract's JSON shapes (../shared/CONTRACT.md) with errors that name the JSON path,
 // and writing them back at full double precision.
+#include <cstdint>
 #include <initializer_list>
 #include <span>
 #include <string>
@@ -29,9 +30,13 @@ std::string index_path(const std::string& path, std::size_t i);
 // ("relative_screws[1]"). The reason is kept.
 core::InputError rerooted(const core::InputError& e, const std::string& parent, const std::string& unnamed);
 
-// Parses text as JSON; a syntax error names source and byte offset.
+// Parses text as JSON; a syntax error names source and byte offset, a number beyond a double's
+// range its JSON path.
 json parse_json(const std::string& text, const std::string& source);
-// Reads FILE ("-" for standard input) and parses it.
+// The most bytes a JSON input may hold: parsing takes about 17 bytes of memory a byte of text.
+inline constexpr std::uintmax_t kMaxJsonInputBytes = std::uintmax_t(4) << 20;
+// Reads FILE ("-" for standard input) and parses it; a folder, or more than kMaxJsonInputBytes,
+// is refused before anything is parsed.
 json read_json_input(const std::string& file);
 
 // Refuses any key of obj not in allowed, with a did-you-mean when one is close.

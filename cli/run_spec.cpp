@@ -5,6 +5,8 @@
 
 #include "figure_page_spec.h"
 #include "read_task.h"
+#include "screwmesh/figures/figure_presets.h"
+#include "screwmesh/raytrace/figure.h"
 #include "screwmesh/core/input_error.h"
 
 namespace screwmesh::cli {
@@ -123,6 +125,50 @@ std::vector<export_::MeshFormat> formats_of(const json& j) {
                                                                : std::vector<std::string>{"stl", "3mf", "glb", "obj"};
   std::vector<export_::MeshFormat> out;
   for (const std::string& n : names) out.push_back(*export_::parse_format(n));
+// The files a figure writes: figures/STEM.EXT, or STEM-0000.EXT … STEM-(frames − 1).EXT for an
+// image sequence (frames asked for, or a preset that only moves: 24 frames, run_job's default).
+struct FigureFiles {
+  std::string stem, extension;
+  int frames = 0;  // 0: one still
+};
+
+FigureFiles files_of(const pipeline::FigureRequest& f) {
+  const figures::FigurePreset* p = figures::find_figure_preset(f.preset);
+  const bool sequence = f.frames > 0 || (p && !p->still && p->moves);
+  return {f.name, raytrace::figure_extension(f.format), sequence ? (f.frames > 0 ? f.frames : 24) : 0};
+}
+
+// Whether a still named `still` is one of the frames of `seq`: "motion-0003" of "motion".
+bool is_frame_of(const std::string& still, const FigureFiles& seq) {
+  const std::size_t n = seq.stem.size();
+  if (still.size() != n + 5 || still.compare(0, n, seq.stem) != 0 || still[n] != '-') return false;
+  int k = 0;
+  for (std::size_t i = n + 1; i < still.size(); ++i) {
+    if (still[i] < '0' || still[i] > '9') return false;
+    k = 10 * k + (still[i] - '0');
+  }
+  return k < seq.frames;
+}
+
+bool same_file(const FigureFiles& a, const FigureFiles& b) {
+  if (a.extension != b.extension) return false;
+  if ((a.frames > 0) == (b.frames > 0)) return a.stem == b.stem;
+  return a.frames > 0 ? is_frame_of(b.stem, a) : is_frame_of(a.stem, b);
+}
+
+// Two figures that would write one file (and list it twice in the manifest) are refused at the
+// later one's name.
+void require_distinct_files(const std::vector<pipeline::FigureRequest>& figures, const json& specs) {
+  for (std::size_t i = 1; i < figures.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k) {
+      if (!same_file(files_of(figures[i]), files_of(figures[k]))) continue;
+      const std::string given = specs[i].contains("name") ? "\"" + figures[i].name + "\"" : "the default name \"" + figures[i].name + "\"";
+      throw InputError(child_path(index_path("figures", i), "name"),
+                       given + " writes a file of " + index_path("figures", k) + " (\"" + figures[k].name +
+                           "\"); give each figure a name of its own");
+    }
+}
+
   return out;
 }
 
@@ -185,6 +231,7 @@ RunSpec parse_run_spec(const json& j) {
 core::InputError at_spec_path(const core::InputError& e, const std::string& task_kind) {
   const std::string& f = e.field_path;
   if (f != "task" && f.rfind("task.", 0) != 0) return e;  // options and figures: named as in the spec
+    require_distinct_files(job.figures, figs);
   const std::string kind_path = child_path("task", task_kind);
   if (f == "task") return core::InputError(kind_path, e.reason);
   // A member ("g1", "s13", "positions[1]") in the contract's words; those that are the kind's key

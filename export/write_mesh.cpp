@@ -80,10 +80,8 @@ std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem:
   check_names(parts, path);
   // Binary STL judges each triangle as it writes it: one pass over the mesh, not two.
   if (f == MeshFormat::stl_binary) return write_stl_binary(parts, out.temporary_for(path), path);
-  // An STL solid is named after its one part, else after the file (an assembly).
-  if (f == MeshFormat::stl_ascii)
-    return write_stl_ascii(parts, parts.size() == 1 ? parts[0].name : path.stem().string(), out.temporary_for(path),
-                           path);
+  // One STL solid a part, named after it.
+  if (f == MeshFormat::stl_ascii) return write_stl_ascii(parts, out.temporary_for(path), path);
   std::vector<core::Part> copies;
   const std::span<const core::Part> ready = prepared(parts, copies);
   switch (f) {

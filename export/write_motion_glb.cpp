@@ -73,6 +73,21 @@ PartKeys part_keys(const PartsMotion& motion, std::size_t i, const core::Part& p
   return out;
 }
 
+// The shift, in metres and the model's axes, that puts the motion's lowest point over every key on
+// the ground (z = 0) and the middle of its extent in x and y over the origin: where Blender's and
+// three.js's ground grid and orbit centre are. The build pose sat 27 mm below the ground.
+geom::Vec3 placement_m(std::span<const core::Part> parts, const PartsMotion& motion) {
+  geom::Vec3 lo = geom::Vec3::Constant(INFINITY), hi = geom::Vec3::Constant(-INFINITY);
+  for (const auto& key : motion.poses)
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      for (const geom::Vec3& v : parts[i].mesh.vertices) {
+        const geom::Vec3 p = key[i].apply_point(v);
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+  return kGlbMetresPerMillimetre * geom::Vec3(-0.5 * (lo.x() + hi.x()), -0.5 * (lo.y() + hi.y()), -lo.z());
+}
+
 // The root node's name: the file's stem, unless a part has it (readers rename one of two equal
 // node names).
 std::string root_name(std::span<const core::Part> parts, const std::filesystem::path& path) {
@@ -113,10 +128,13 @@ std::string motion_json(std::span<const core::Part> parts, const PartsMotion& mo
     if (i) children += ',';
     children += std::to_string(node);
   }
-  // −90° about +X carries the model's +Z (up) to glTF's +Y, as write_glb's root.
+  // −90° about +X carries the model's +Z (up) to glTF's +Y, as write_glb's root; the translation
+  // is the placement turned likewise, (x, y, z) ↦ (x, z, −y).
   const std::string half = glb_number(std::sqrt(0.5));
+  const geom::Vec3 s = placement_m(parts, motion);
+  const float shift[3] = {float(s.x()), float(s.z()), float(-s.y())};
   nodes.insert(nodes.begin(), "{\"name\":" + glb_quoted(root) + ",\"rotation\":[-" + half + ",0,0," + half +
-                                  "],\"children\":[" + children + "]}");
+                                  "],\"translation\":" + glb_numbers(shift, 3) + ",\"children\":[" + children + "]}");
   return "{\"asset\":{\"version\":\"2.0\",\"generator\":\"screwmesh\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
          "\"nodes\":" + GlbBuffers::list(nodes) + ",\"meshes\":" + GlbBuffers::list(meshes) +
          ",\"materials\":" + GlbBuffers::list(materials) + ",\"animations\":[{\"name\":" + glb_quoted(animation) +

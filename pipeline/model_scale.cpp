@@ -20,6 +20,19 @@ constexpr double kMaxSizeOverChordalError = 40000.0;
 
 using core::short_number;
 
+// Refuses an option (`key`, at `value` mm) above `part` of the model's size. When the user left it at
+// its default and set scale_mm, the scale is what made the model too small: the refusal names it.
+void require_within(const ModelOptions& o, double size_mm, const char* key, double value, double default_value,
+                    double part, const char* part_name) {
+  if (!(value > part * size_mm)) return;
+  const std::string limit = "at most " + std::string(part_name) + " of its size, " + short_number(part * size_mm) + " mm";
+  if (o.scale_mm > 0.0 && value == default_value)
+    throw core::InputError("scale_mm", short_number(o.scale_mm) + " mm a unit makes the model " + short_number(size_mm) +
+                                           " mm across, too small for " + key + " (" + short_number(value) +
+                                           " mm by default): " + limit);
+  throw core::InputError(key, short_number(value) + " mm on a model " + short_number(size_mm) + " mm across: " + limit);
+}
+
 // Refuses, before any tessellation, sizes whose meshes would be unbounded or meaningless.
 void require_bounded(const ModelOptions& o, double size_mm) {
   const double ratio = size_mm / o.chordal_error_mm;
@@ -32,14 +45,8 @@ void require_bounded(const ModelOptions& o, double size_mm) {
                                " triangles; the limit is 2e+06 (chordal error at least size / 40000 = " +
                                short_number(size_mm / kMaxSizeOverChordalError) + " mm)");
   }
-  if (o.thickness_mm > 0.25 * size_mm)
-    throw core::InputError("thickness_mm", short_number(o.thickness_mm) + " mm on a model " + short_number(size_mm) +
-                                               " mm across: at most a quarter of its size, " +
-                                               short_number(0.25 * size_mm) + " mm");
-  if (o.clearance_mm > 0.1 * size_mm)
-    throw core::InputError("clearance_mm", short_number(o.clearance_mm) + " mm on a model " + short_number(size_mm) +
-                                               " mm across: at most a tenth of its size, " +
-                                               short_number(0.1 * size_mm) + " mm");
+  require_within(o, size_mm, "thickness_mm", o.thickness_mm, ModelOptions{}.thickness_mm, 0.25, "a quarter");
+  require_within(o, size_mm, "clearance_mm", o.clearance_mm, ModelOptions{}.clearance_mm, 0.1, "a tenth");
 }
 
 }  // namespace

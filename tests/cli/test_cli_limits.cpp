@@ -46,7 +46,8 @@ TEST_F(CliLimits, WallsAndClearancesBeyondTheModelAreRefused) {
   expect_refused(R"("thickness_mm": 1e9)", "thickness_mm: 1e+09 mm on a model 88.9 mm across: at most a quarter of its size, 22.2 mm");
   expect_refused(R"("thickness_mm": 23)", "thickness_mm: 23 mm on a model 88.9 mm across");
   expect_refused(R"("clearance_mm": 9)", "clearance_mm: 9 mm on a model 88.9 mm across: at most a tenth of its size, 8.89 mm");
-  expect_refused(R"("scale_mm": 0.01)", "thickness_mm: 1.2 mm on a model 0.0445 mm across");
+  // The user set the scale, not the wall: the scale is named (issue 27).
+  expect_refused(R"("scale_mm": 0.01)", "scale_mm: 0.01 mm a unit makes the model 0.0445 mm across, too small for thickness_mm");
 }
 
 TEST_F(CliLimits, RenderingBeyondThePixelSampleLimitIsRefusedAtTheFigureThatCrossesIt) {

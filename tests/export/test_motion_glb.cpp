@@ -1,5 +1,6 @@
 // write_motion_glb: parts and their keyed motion as one animated glb — laid out as write_mesh's
-// glb (metres, a root node turning +Z up to +Y up, one node per part), one animation whose
+// glb (metres, a root node turning +Z up to +Y up and placing the cycle on the ground over the
+// origin, one node per part), one animation whose
 // channels share their key times, quaternions that never flip sign from key to key, the same bytes
 // from the same input, and nothing the Khronos validator reports.
 #include <cmath>
@@ -81,18 +82,48 @@ TEST_F(MotionGlb, ARootTurnsZUpToYUpOverOneNodeMeshAndColourPerPart) {
   EXPECT_FALSE(g.doc.contains("extensionsUsed"));
 }
 
-// With key 0 at the stored pose, a part of motion.glb reads back exactly as its own glb does.
-TEST_F(MotionGlb, AtAnIdentityKeyZeroEveryPartLiesExactlyOnItsOwnGlb) {
+// The root's translation (glTF axes, metres) as the shift it makes in the model's axes, in mm:
+// (x, y, z) ↦ (x, z, −y) undone.
+Vec3 root_shift_mm(const GlbFile& g) {
+  const auto& t = g.doc["nodes"][g.node("motion")]["translation"];
+  return 1000.0 * Vec3(t[0].get<double>(), -t[2].get<double>(), t[1].get<double>());
+}
+
+// With key 0 at the stored pose, a part of motion.glb reads back as its own glb does, moved by the
+// root's translation (the placement of the cycle).
+TEST_F(MotionGlb, AtAnIdentityKeyZeroEveryPartLiesOnItsOwnGlbMovedByTheRoot) {
   const fs::path motion = write(three_part_motion());
   const fs::path own = dir / "parts.glb";
   export_::write_mesh(parts, own, export_::MeshFormat::glb);
+  const Vec3 shift = root_shift_mm(read_glb_file(motion));
   const auto a = export_::import_parts(motion), b = export_::import_parts(own);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].name, b[i].name);
-    EXPECT_EQ(a[i].mesh.vertices, b[i].mesh.vertices) << a[i].name;
+    ASSERT_EQ(a[i].mesh.vertices.size(), b[i].mesh.vertices.size()) << a[i].name;
+    for (std::size_t v = 0; v < a[i].mesh.vertices.size(); ++v)
+      ASSERT_LT((a[i].mesh.vertices[v] - b[i].mesh.vertices[v] - shift).norm(), 1e-3) << a[i].name;  // float metres
     EXPECT_EQ(a[i].mesh.triangles, b[i].mesh.triangles) << a[i].name;
   }
+}
+
+// Issue 27: the linkage straddled the ground (z −27 … +31 mm) off the origin. Over every key, the
+// lowest point is on the ground and the middle of the extent in x and y over the origin.
+TEST_F(MotionGlb, TheCyclesLowestPointIsOnTheGroundAndItsMiddleOverTheOrigin) {
+  const export_::PartsMotion m = three_part_motion();
+  const Vec3 shift = root_shift_mm(read_glb_file(write(m)));
+  EXPECT_GT(shift.norm(), 10.0);  // the fixture's parts are far from placed
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (const auto& key : m.poses)
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      for (const Vec3& v : parts[i].mesh.vertices) {
+        const Vec3 p = key[i].apply_point(v) + shift;
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+  EXPECT_NEAR(lo.z(), 0.0, 1e-4);
+  EXPECT_NEAR(lo.x() + hi.x(), 0.0, 1e-4);
+  EXPECT_NEAR(lo.y() + hi.y(), 0.0, 1e-4);
 }
 
 // A reader that does not play the animation shows key 0 (the nodes' own translation and rotation).
@@ -100,14 +131,16 @@ TEST_F(MotionGlb, ThePartNodesStandAtKeyZero) {
   export_::PartsMotion m = three_part_motion();
   m.poses.erase(m.poses.begin(), m.poses.begin() + 100);
   m.times_s.erase(m.times_s.begin(), m.times_s.begin() + 100);
-  const auto read = export_::import_parts(write(m));
+  const fs::path file = write(m);
+  const Vec3 shift = root_shift_mm(read_glb_file(file));
+  const auto read = export_::import_parts(file);
   ASSERT_EQ(read.size(), parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) {
     ASSERT_EQ(read[i].mesh.vertices.size(), parts[i].mesh.vertices.size()) << parts[i].name;
     // The reader may reorder vertices (it welds): each read vertex is some posed vertex.
     for (const Vec3& r : read[i].mesh.vertices) {
       double nearest = INFINITY;
-      for (const Vec3& v : parts[i].mesh.vertices) nearest = std::min(nearest, (r - m.poses[0][i].apply_point(v)).norm());
+      for (const Vec3& v : parts[i].mesh.vertices) nearest = std::min(nearest, (r - m.poses[0][i].apply_point(v) - shift).norm());
       ASSERT_LT(nearest, 1e-4) << parts[i].name;  // mm: float rounding of metres
     }
   }

@@ -23,9 +23,10 @@ struct PartsMotion {
 
 // Writes parts and their motion to path as a glb laid out as write_mesh's glb: a root node (named
 // after the file's stem, "-scene" appended if a part has that name) that turns the model's +Z up to
-// glTF's +Y up, under it one node per part named after it holding its mesh as write_mesh stores it
+// glTF's +Y up and moves the motion's lowest point over all keys onto the ground and the middle of
+// its extent over the origin (the root's translation), under it one node per part named after it holding its mesh as write_mesh stores it
 // (metres, the model's axes, the stored pose; the part's colour), so that with an identity pose a
-// part lies exactly on its own .glb. Each part node's own translation and rotation are key 0's
+// part lies exactly on its own .glb, moved by the root's translation. Each part node's own translation and rotation are key 0's
 // pose (what a reader that does not play the animation shows), and one animation named
 // `animation` keys every part node's translation (metres) and rotation (unit quaternion) with
 // LINEAR samplers over one shared input of the key times: consecutive quaternions are on the same

@@ -27,6 +27,11 @@ constexpr double kDotInset = 0.35;  // from the ring's outer edge (mm)
 constexpr double kGapBetween = 3.0;  // between neighbouring rings (mm)
 // The dots' rings of vertices start off the lathe's reference direction (no coincident rays).
 constexpr double kDotPhase = 0.2718;
+// The cones' slope from horizontal: 2° steeper than FDM's 45°, because a ring's countersink is
+// tessellated at exactly its slope (its polygon circumscribes the circle) and, at exactly 45°,
+// rounding left some of its facets a hair steeper than 45° over the collar, which the
+// printability analysis rightly counts as sagging onto it.
+constexpr double kConeSlope = 47.0 * M_PI / 180.0;
 
 void check(const ClearanceCouponOptions& o) {
   if (o.clearances.empty()) throw core::InputError("clearances", "no clearance to make a joint for");
@@ -40,8 +45,9 @@ void check(const ClearanceCouponOptions& o) {
     throw core::InputError("chordal_error", "must be a length > 0");
 }
 
-// The heights of one joint (mm). The cones are at 45°: the ring's countersinks follow the pin's
-// collar and head at a horizontal offset s = √2 g, i.e. at the normal gap g.
+// The heights of one joint (mm). The cones rise at kConeSlope (rise t = tan per unit of radius):
+// the ring's countersinks follow the pin's collar and head at a horizontal offset
+// s = g / sin(kConeSlope), i.e. at the normal gap g.
 struct JointProfile {
   double r, hole, lip, outer, s;
   double cone_top, bearing_bottom, bearing_top, head_bottom, head_rim, top;
@@ -53,12 +59,13 @@ JointProfile profile_of(const CouponJoint& j, double bearing_length) {
   p.hole = j.hole_radius;
   p.lip = p.r + kLip;
   p.outer = j.outer_radius;
-  p.s = std::sqrt(2.0) * j.axial_gap;
-  p.cone_top = kFoot + (p.lip - p.r);                   // the collar's cone meets the pin
-  p.bearing_bottom = kFoot + p.lip + p.s - p.hole;      // the lower countersink meets the hole
+  const double t = std::tan(kConeSlope);
+  p.s = j.axial_gap / std::sin(kConeSlope);
+  p.cone_top = kFoot + (p.lip - p.r) * t;                   // the collar's cone meets the pin
+  p.bearing_bottom = kFoot + (p.lip + p.s - p.hole) * t;    // the lower countersink meets the hole
   p.bearing_top = p.bearing_bottom + bearing_length;
-  p.head_bottom = p.bearing_top + p.s - j.clearance;    // the head's cone leaves the pin
-  p.head_rim = p.head_bottom + (p.lip - p.r);           // … and reaches its rim, level with the ring's top
+  p.head_bottom = p.bearing_top + (p.s - j.clearance) * t;  // the head's cone leaves the pin
+  p.head_rim = p.head_bottom + (p.lip - p.r) * t;           // … and reaches its rim, level with the ring's top
   p.top = p.head_rim + kRim;
   return p;
 }

@@ -8,6 +8,7 @@
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/mesh/clearance_coupon.h"
 #include "screwmesh/mesh/mesh_validity.h"
+#include "screwmesh/mesh/print_analysis.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -142,6 +143,25 @@ TEST(ClearanceCoupon, RefusalsNameTheOption) {
   o.pin_radius = 2.5;
   o.axial_gap = 3.0;
   EXPECT_EQ(test::refused_argument([&] { clearance_coupon(o); }), "axial_gap");
+}
+
+// The coupon prints free by the project's own FDM judge: no surface of a ring faces down more
+// steeply than 45° within 1 mm above its pin (the countersinks follow the cones at the axial gap),
+// no island, no support, every shell on the bed. With the cones at exactly 45°, rounding left the
+// rings' countersinks a hair steeper, 1.8-6.3 mm² of each ring sagging onto its collar.
+TEST(ClearanceCoupon, PrintsFreeByThePrintabilityAnalysis) {
+  const PrintAnalysis a = analyze_print(clearance_coupon().mesh);
+  ASSERT_EQ(a.parts.size(), 10u);
+  for (std::size_t k = 0; k < a.parts.size(); ++k) {
+    const PartPrintability& p = a.parts[k];
+    EXPECT_LE(p.fused_mm2 + p.sag_mm2, kAreaThreshold) << "shell " << k;
+    EXPECT_LE(p.overhang_over_part_mm2, kAreaThreshold) << "shell " << k;
+    EXPECT_LE(p.overhang_over_bed_mm2, kAreaThreshold) << "shell " << k;
+    EXPECT_EQ(p.floating_islands, 0) << "shell " << k;
+    EXPECT_GT(p.bed_contact_mm2, 40.0) << "shell " << k;  // the collar ⌀8 mm, the ring's foot
+  }
+  EXPECT_EQ(a.verdict, PrintVerdict::free);
+  EXPECT_GE(a.min_gap_mm, 0.15 - 1e-9);  // the least radial clearance
 }
 
 }  // namespace

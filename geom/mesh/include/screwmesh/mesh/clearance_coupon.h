@@ -35,8 +35,8 @@ struct ClearanceCoupon {
 };
 
 // The coupon: per clearance, along +X, a joint printed in place with its axis vertical. The pin
-// stands on the bed on a collar whose 45° cone holds the ring from below, goes up through the
-// ring's hole and ends in a head whose 45° cone holds the ring from above; the ring stands on the
+// stands on the bed on a collar whose 47° cone holds the ring from below, goes up through the
+// ring's hole and ends in a head whose 47° cone holds the ring from above; the ring stands on the
 // bed around the collar, its hole countersunk at both ends to follow the cones at axial_gap. So
 // both shells start on the bed and no overhang is flatter than 45°: no support. The ring's top
 // carries k + 1 raised dots (⌀1.2 mm, 0.8 mm high) for joint k. Every wall and feature ≥ 0.8 mm.

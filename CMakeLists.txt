@@ -29,11 +29,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
-# Data flows one way: core -> geom (kinematics, then meshing in geom/mesh) -> export,
+# Data flows one way: core -> geom (kinematics, then meshing in geom/mesh) -> export, cad (STEP),
 # raytrace -> figures -> pipeline -> cli.
 add_subdirectory(core)
 add_subdirectory(geom)
-foreach(module export raytrace figures pipeline)
+foreach(module export cad raytrace figures pipeline)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

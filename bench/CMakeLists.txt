@@ -17,7 +17,7 @@ endif()
 # bench_synth_json times the synth subcommand's computation (the Python module's baseline).
 target_link_libraries(screwmesh_bench PRIVATE screwmesh_cli)
 # The benchmarks of the optional modules, once their library exists.
-foreach(module mesh export)
+foreach(module mesh export cad)
   if(TARGET screwmesh_${module})
     target_link_libraries(screwmesh_bench PRIVATE screwmesh_${module})
   endif()

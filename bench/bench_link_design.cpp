@@ -5,26 +5,13 @@
 
 #include <cmath>
 
-#include "screwmesh/geom/finite_screw.h"
+#include "default_linkage.h"
 #include "screwmesh/geom/link_design_search.h"
-#include "screwmesh/geom/rr_synthesis.h"
 
 namespace {
 
 using namespace screwmesh::geom;
-
-constexpr double kDeg = M_PI / 180;
-
-// samples/default.json: the relative screws S12 and S13, the dyads' linkage times 20 mm.
-BennettLinkage default_linkage() {
-  const auto s12 = FiniteScrew::from_axis(Line::from_point_direction({0, 0, 0}, {0, 0, 1}), 40 * kDeg, 0.8);
-  const auto s13 = FiniteScrew::from_axis(
-      Line::from_point_direction({0, 1, 0}, {std::sin(30 * kDeg), 0, std::cos(30 * kDeg)}), 70 * kDeg, 0.6);
-  const RRSynthesis syn = synthesize_rr(s12, s13);
-  auto mm = [](const Line& l) { return Line{l.direction, 20.0 * l.moment}; };
-  const auto& d1 = syn.dyads[0].world, &d2 = syn.dyads[1].world;
-  return BennettLinkage::from_dyads(mm(d1.fixed_axis), mm(d1.moving_axis), mm(d2.fixed_axis), mm(d2.moving_axis), 1e-7);
-}
+using screwmesh::bench::default_linkage;
 
 LinkSizes sizes_of(const BennettLinkage& l) { return size_links(link_lengths(l.at(l.reference_angle).axes)); }
 

@@ -24,7 +24,7 @@ std::vector<std::string> names_of(const Range& r, Name name) {
 }
 const std::vector<std::string> kTaskKinds = names_of(pipeline::task_kinds(), [](const auto& k) { return k.name; });
 const std::vector<std::string> kSolids = names_of(pipeline::solid_names(), [](std::string_view n) { return n; });
-const std::vector<std::string> kFormats = names_of(export_::all_formats(), export_::format_name);
+const std::vector<std::string> kFormats = names_of(export_::spec_formats(), export_::format_name);
 
 std::string one_of(const json& j, const std::string& path, const std::vector<std::string>& allowed) {
   if (!j.is_string()) throw InputError(path, "expected a string");

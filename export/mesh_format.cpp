@@ -10,6 +10,8 @@ namespace {
 
 constexpr std::array kFormats = {MeshFormat::stl_binary, MeshFormat::stl_ascii, MeshFormat::obj,
                                  MeshFormat::ply, MeshFormat::glb, MeshFormat::threemf};
+constexpr std::array kSpecFormats = {MeshFormat::stl_binary, MeshFormat::stl_ascii, MeshFormat::obj, MeshFormat::ply,
+                                     MeshFormat::glb,        MeshFormat::threemf,   MeshFormat::step};
 
 std::string lower(std::string s) {
   std::ranges::transform(s, s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -20,6 +22,8 @@ std::string lower(std::string s) {
 
 std::span<const MeshFormat> all_formats() { return kFormats; }
 
+std::span<const MeshFormat> spec_formats() { return kSpecFormats; }
+
 std::string_view format_name(MeshFormat f) {
   switch (f) {
     case MeshFormat::stl_binary: return "stl";
@@ -28,12 +32,13 @@ std::string_view format_name(MeshFormat f) {
     case MeshFormat::ply: return "ply";
     case MeshFormat::glb: return "glb";
     case MeshFormat::threemf: return "3mf";
+    case MeshFormat::step: return "step";
   }
   return "?";
 }
 
 std::optional<MeshFormat> parse_format(std::string_view name) {
-  for (MeshFormat f : kFormats)
+  for (MeshFormat f : kSpecFormats)
     if (format_name(f) == name) return f;
   return std::nullopt;
 }
@@ -46,12 +51,13 @@ std::string_view extension(MeshFormat f) {
     case MeshFormat::ply: return ".ply";
     case MeshFormat::glb: return ".glb";
     case MeshFormat::threemf: return ".3mf";
+    case MeshFormat::step: return ".step";
   }
   return "";
 }
 
 bool keeps_parts(MeshFormat f) {
-  return f == MeshFormat::obj || f == MeshFormat::glb || f == MeshFormat::threemf;
+  return f == MeshFormat::obj || f == MeshFormat::glb || f == MeshFormat::threemf || f == MeshFormat::step;
 }
 
 double file_units_per_millimetre(MeshFormat f) { return f == MeshFormat::glb ? 1e-3 : 1.0; }

@@ -78,6 +78,7 @@ void write_obj(std::span<const core::Part> parts, const std::filesystem::path& p
 std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f,
                        core::AtomicOutput& out) {
   check_names(parts, path);
+  if (f == MeshFormat::step) throw ExportError(path.string() + ": STEP is written from exact solids (cad::write_step), not from a mesh");
   // Binary STL judges each triangle as it writes it: one pass over the mesh, not two.
   if (f == MeshFormat::stl_binary) return write_stl_binary(parts, out.temporary_for(path), path);
   // One STL solid a part, named after it.

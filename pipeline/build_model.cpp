@@ -5,6 +5,7 @@
 
 #include "model_stages.h"
 #include "print_model.h"
+#include "step_parts.h"
 #include "task_errors.h"
 
 namespace screwmesh::pipeline {
@@ -37,11 +38,12 @@ Model build_model(const Task& task, const ModelOptions& options) {
       task);
   // Every part of the task on a printable face; the print solids come placed; then all of them
   // side by side on the bed. The assembly stays in the world frame.
-  lay_parts_flat(m.parts);
+  // The exact solids (format step) move with their parts' meshes.
+  move_exact(m, lay_parts_flat(m.parts));
   add_print_parts(m, task, options);
   for (auto& p : m.placed) m.parts.push_back(std::move(p));
   m.placed.clear();
-  arrange_on_bed(m.parts);
+  move_exact(m, arrange_on_bed(m.parts));
   m.report.task_kind = std::string(kind_of(task).name);
   m.report.description = options.description;
   return m;

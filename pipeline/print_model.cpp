@@ -121,14 +121,16 @@ void add_print_parts(Model& m, const Task& task, const ModelOptions& options) {
   }
 }
 
-void lay_parts_flat(std::vector<core::Part>& parts) {
+std::vector<geom::RigidTransform> lay_parts_flat(std::vector<core::Part>& parts) {
+  std::vector<geom::RigidTransform> flat(parts.size());
   tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t i) {
-    const geom::RigidTransform flat = mesh::lay_flat(parts[i].mesh);
-    parts[i].mesh = mesh::transform_mesh(std::move(parts[i].mesh), flat);
+    flat[i] = mesh::lay_flat(parts[i].mesh);
+    parts[i].mesh = mesh::transform_mesh(std::move(parts[i].mesh), flat[i]);
   });
+  return flat;
 }
 
-void arrange_on_bed(std::vector<core::Part>& parts) {
+std::vector<geom::RigidTransform> arrange_on_bed(std::vector<core::Part>& parts) {
   // Side by side: each part's box from the previous one's end, then the row moved to the middle.
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<geom::Vec3> shift(parts.size(), geom::Vec3::Zero());
@@ -141,10 +143,12 @@ void arrange_on_bed(std::vector<core::Part>& parts) {
     x += hi.x() - lo.x() + kRowGap;
   }
   const double middle = 0.5 * (x - kRowGap);
+  std::vector<geom::RigidTransform> moves;
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    const geom::RigidTransform move{geom::Mat3::Identity(), shift[i] - middle * geom::Vec3::UnitX()};
-    parts[i].mesh = mesh::transform_mesh(std::move(parts[i].mesh), move);
+    moves.push_back({geom::Mat3::Identity(), shift[i] - middle * geom::Vec3::UnitX()});
+    parts[i].mesh = mesh::transform_mesh(std::move(parts[i].mesh), moves.back());
   }
+  return moves;
 }
 
 }  // namespace screwmesh::pipeline

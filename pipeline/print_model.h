@@ -18,11 +18,12 @@ bool is_print_solid(std::string_view solid);
 // the links collide at every pose tried.
 void add_print_parts(Model& m, const Task& task, const ModelOptions& options);
 
-// Every part laid on a printable face (mesh::lay_flat), in parallel.
-void lay_parts_flat(std::vector<core::Part>& parts);
+// Every part laid on a printable face (mesh::lay_flat), in parallel; returns each part's motion.
+std::vector<geom::RigidTransform> lay_parts_flat(std::vector<core::Part>& parts);
 
 // The parts set side by side along +X, 10 mm apart, each centred on y = 0 with its lowest point
-// at z = 0, the row centred on x = 0: one plate, as the "parts" figure shows it.
-void arrange_on_bed(std::vector<core::Part>& parts);
+// at z = 0, the row centred on x = 0: one plate, as the "parts" figure shows it. Returns each
+// part's motion (a translation).
+std::vector<geom::RigidTransform> arrange_on_bed(std::vector<core::Part>& parts);
 
 }  // namespace screwmesh::pipeline

@@ -15,6 +15,7 @@
 #include "screwmesh/pipeline/job.h"
 #include "screwmesh/raytrace/figure.h"
 #include "side_by_side.h"
+#include "step_parts.h"
 
 namespace screwmesh::pipeline {
 
@@ -86,14 +87,18 @@ std::vector<MeshOutput> export_stage(const Job& job, const Model& model, const f
   require_valid(model);
   core::AtomicOutput out;
   std::vector<MeshOutput> rows;
-  for (const auto& w : export_::write_part_files(model.parts, root, job.formats, out))
+  std::vector<export_::MeshFormat> meshes = job.formats;  // step is written from the exact solids
+  std::erase(meshes, export_::MeshFormat::step);
+  for (const auto& w : export_::write_part_files(model.parts, root, meshes, out))
     rows.push_back({fs::relative(w.path, root), w.part, w.format, w.triangles, ""});
   if (!model.assembly.empty()) {
-    for (const export_::MeshFormat f : job.formats) {
+    for (const export_::MeshFormat f : meshes) {
       const fs::path path = root / export_::file_name("assembly", f);
       rows.push_back({fs::relative(path, root), "assembly", f, export_::write_mesh(model.assembly, path, f, out), ""});
     }
   }
+  if (meshes.size() < job.formats.size())
+    for (MeshOutput& r : step_stage(model, root, out)) rows.push_back(std::move(r));
   if (model.motion) rows.push_back(motion_stage(*model.motion, root, out));
   if (model.mjcf)
     for (MeshOutput& r : mjcf_stage(*model.mjcf, root, out)) rows.push_back(std::move(r));
@@ -190,6 +195,7 @@ JobFiles run_job(const Job& job, const fs::path& dir, const JobProgress& progres
     const int d = ++done;
     if (progress) progress(d / steps);
   };
+  refuse_inexact_solids(job);
   ModelOptions options = job.model;
   for (const FigureRequest& f : job.figures) options.links_shown = options.links_shown || preset_shows_links(f.preset);
   JobFiles files{build_model(job.task, options), {}, {}};

@@ -24,6 +24,7 @@
 #include "screwmesh/figures/figure_presets.h"
 #include "screwmesh/figures/perez_gracia_figures.h"
 #include "side_by_side.h"
+#include "step_parts.h"
 
 namespace screwmesh::pipeline {
 
@@ -289,6 +290,7 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
   const geom::BennettPose assembled = l.linkage.at(l.linkage.reference_angle + angle_deg * core::kRadiansPerDegree);
   const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<core::TriangleMesh, 4>{};
   add_solids(m, options, pose, l.size, cylindroid_solid, links, posed);
+  if (want_links) add_exact_links(m, links, assembled.axes);  // format step's solids, beside the meshes
   if (wants(options, "assembly")) {
     sweep.input_angle_deg = angle_deg;  // from the build pose (position 1)
     m.report.assembly = sweep;

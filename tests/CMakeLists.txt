@@ -67,6 +67,17 @@ endif()
 if(SCREWMESH_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# Format step (issue 28, tests/cad): the STEP files read back by OCCT's own reader and checker,
+# and by PrusaSlicer (tests/cad/step_slicer.sh; fails, never skips, without it: scripts/setup installs it).
+if(TARGET screwmesh_cad AND TARGET screwmesh_pipeline)
+  find_package(OpenCASCADE CONFIG REQUIRED)
+  screwmesh_test_suite(cad_tests cad screwmesh_cad screwmesh_export screwmesh_mesh nlohmann_json::nlohmann_json
+                       TKernel TKMath TKG3d TKBRep TKGeomBase TKTopAlgo TKXSBase TKSTEP)
+  target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  add_test(NAME step_slicer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cad/step_slicer.sh $<TARGET_FILE:screwmesh>
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(step_slicer PROPERTIES LABELS slicer TIMEOUT 600)
+endif()
 # The export suite also reads 3MF with lib3mf, the 3MF consortium's library, independently of
 # screwmesh's own reader under test, and edits 3MF packages (their unit) with libzip. It reads
 # files with assimp too: topology as Blender's importer sees it, and the readings of before.

@@ -9,9 +9,10 @@ declare -A allowed=(
   [geom]="core geom"
   [geom/mesh]="core geom mesh"
   [export]="core geom export"
+  [cad]="core geom cad"
   [raytrace]="core geom raytrace"
   [figures]="core geom raytrace figures"
-  [pipeline]="core geom mesh export raytrace figures pipeline"
+  [pipeline]="core geom mesh export cad raytrace figures pipeline"
 )
 status=0
 for dir in "${!allowed[@]}"; do

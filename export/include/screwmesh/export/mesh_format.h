@@ -7,21 +7,27 @@
 
 namespace screwmesh::export_ {
 
-enum class MeshFormat { stl_binary, stl_ascii, obj, ply, glb, threemf };
+// step is no mesh: exact B-rep solids written by cad::write_step from the parts' exact solids
+// (write_mesh refuses it); the rest are triangle meshes.
+enum class MeshFormat { stl_binary, stl_ascii, obj, ply, glb, threemf, step };
 
-// Every format, in the order a run writes them.
+// Every mesh format (write_mesh's), in the order a run writes them.
 std::span<const MeshFormat> all_formats();
 
-// The format's name as the CLI spells it: "stl", "stl-ascii", "obj", "ply", "glb", "3mf".
+// Every format a spec may name: the mesh formats, then step.
+std::span<const MeshFormat> spec_formats();
+
+// The format's name as the CLI spells it: "stl", "stl-ascii", "obj", "ply", "glb", "3mf", "step".
 std::string_view format_name(MeshFormat f);
 
 // The inverse of format_name; nullopt for an unknown name.
 std::optional<MeshFormat> parse_format(std::string_view name);
 
-// The file extension with its dot (".stl" for both STL flavours).
+// The file extension with its dot (".stl" for both STL flavours, ".step").
 std::string_view extension(MeshFormat f);
 
-// True when the format keeps several named, coloured parts in one file (OBJ, glTF, 3MF); STL and
+// True when the format keeps several named, coloured parts in one file (OBJ, glTF, 3MF; STEP keeps
+// named solids, uncoloured); STL and
 // PLY hold one nameless mesh, so an assembly written to them is the union of its parts.
 bool keeps_parts(MeshFormat f);
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "screwmesh/cad/step_writer.h"
 #include "screwmesh/core/part.h"
 #include "screwmesh/export/write_mjcf.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
@@ -94,6 +95,9 @@ struct Model {
   std::vector<core::Part> parts;     // the solids, in millimetres, each checked and exported alone
   std::vector<core::Part> assembly;  // when not empty: parts checked and exported together as "assembly"
   std::vector<core::Part> placed;    // parts already turned to print (the kit): the print stage sets them on the bed
+  // The exact solids (format step) of the parts and the assembly that have them, by part name:
+  // one named solid each, placed as the part's mesh is (links: link-1 …; assembly: its four links).
+  std::map<std::string, std::vector<cad::StepSolid>> exact;
   // Figure scenes by preset name: geometry, lines and view; the job adds size and look.
   std::map<std::string, raytrace::Figure> scenes;
   // Presets that move, by name: the scene at input angle θ (radians from the build pose); a

@@ -1,0 +1,67 @@
+#include "step_parts.h"
+
+#include <algorithm>
+#include <map>
+
+#include "screwmesh/cad/step_writer.h"
+#include "screwmesh/core/input_error.h"
+#include "screwmesh/export/write_part_files.h"
+#include "screwmesh/geom/link_solid.h"
+
+namespace screwmesh::pipeline {
+namespace {
+
+// Why a solid has no exact B-rep, or "" when it has one.
+std::string inexact(const std::string& solid) {
+  if (solid == "links" || solid == "assembly" || solid == "mjcf") return "";  // mjcf writes no part file
+  if (solid == "cylindroid" || solid == "cylindroid-strings")
+    return "its surface (Ramahi-Tokad eq. 38) is no plane, cylinder or cone, and no B-spline of it is made";
+  return "its exact B-rep is not built yet (only links and assembly are)";
+}
+
+}  // namespace
+
+void refuse_inexact_solids(const Job& job) {
+  if (std::find(job.formats.begin(), job.formats.end(), export_::MeshFormat::step) == job.formats.end()) return;
+  for (const std::string& solid : job.model.solids)
+    if (const std::string why = inexact(solid); !why.empty())
+      throw core::InputError("formats", "\"step\" cannot write solid \"" + solid + "\": " + why);
+}
+
+void add_exact_links(Model& m, const mesh::BennettLinkParts& links, const std::array<geom::Line, 4>& assembled_axes) {
+  std::vector<cad::StepSolid> assembly;
+  for (int i = 0; i < 4; ++i) {
+    const std::string name = "link-" + std::to_string(i + 1);
+    const geom::ExactSolid s = geom::link_solid(links.layout, i);
+    m.exact[name] = {{name, s}};
+    assembly.push_back({name, s, mesh::link_motion(links, i, assembled_axes)});
+  }
+  m.exact["assembly"] = std::move(assembly);
+}
+
+void move_exact(Model& m, const std::vector<geom::RigidTransform>& moves) {
+  for (std::size_t i = 0; i < moves.size() && i < m.parts.size(); ++i)
+    if (const auto it = m.exact.find(m.parts[i].name); it != m.exact.end())
+      for (cad::StepSolid& s : it->second) s.placement = moves[i] * s.placement;
+}
+
+std::vector<MeshOutput> step_stage(const Model& model, const std::filesystem::path& root, core::AtomicOutput& out) {
+  std::vector<std::string> names;
+  for (const core::Part& p : model.parts) names.push_back(p.name);
+  if (!model.assembly.empty()) names.push_back("assembly");
+  std::vector<MeshOutput> rows;
+  for (const std::string& name : names) {
+    const auto it = model.exact.find(name);
+    if (it == model.exact.end()) throw core::InputError("formats", "\"step\" cannot write part \"" + name + "\": it has no exact solid");
+    const std::filesystem::path path = root / export_::file_name(name, export_::MeshFormat::step);
+    cad::write_step(it->second, name, path, out);
+    MeshOutput row;  // no triangles: faces are exact surfaces
+    row.path = std::filesystem::relative(path, root);
+    row.part = name;
+    row.format = export_::MeshFormat::step;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace screwmesh::pipeline

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Format step read by an outside program (issue 28): PrusaSlicer 2.5 opens every STEP file the
+# default sample writes (links and assembly, meshes at 0.004 mm) and reports the size and volume
+# of the same part's STL: each size within 0.1 mm, the volume within 0.5 %.
+# Usage: step_slicer.sh SCREWMESH_EXE SOURCE_DIR. Fails, never skips, without prusa-slicer or jq
+# (scripts/setup installs both).
+set -uo pipefail
+exe=$1 src=$2
+for tool in prusa-slicer jq; do
+  command -v $tool >/dev/null 2>&1 || { echo "$tool is not installed (scripts/setup installs it)"; exit 1; }
+done
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+jq '.solids = ["links", "assembly"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004' \
+  "$src/samples/default.json" >"$work/spec.json"
+"$exe" run "$work/spec.json" --out "$work/out" >"$work/run.log" 2>&1 || { echo "FAIL: screwmesh run: $(cat "$work/run.log")"; exit 1; }
+# One value of `prusa-slicer --info FILE`.
+info() { grep -m1 "^$2 = " "$1" | sed 's/.* = *//'; }
+status=0
+count=0
+for step in "$work"/out/*.step; do
+  part=$(basename "$step" .step) stl=${step%.step}.stl
+  prusa-slicer --info "$step" >"$work/step.info" 2>&1 || { echo "FAIL: prusa-slicer cannot read $part.step"; status=1; continue; }
+  prusa-slicer --info "$stl" >"$work/stl.info" 2>&1 || { echo "FAIL: prusa-slicer cannot read $part.stl"; status=1; continue; }
+  line="$part:"
+  for key in size_x size_y size_z volume; do
+    a=$(info "$work/step.info" $key) b=$(info "$work/stl.info" $key)
+    [[ -n $a && -n $b ]] || { echo "FAIL: $part: no $key"; status=1; continue; }
+    line+=" $key $a (stl $b)"
+    if [[ $key == volume ]]; then ok=$(awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; print (d <= 0.005 * a) }')
+    else ok=$(awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; if (d < 0) d = -d; print (d <= 0.1) }'); fi
+    [[ $ok == 1 ]] || { echo "FAIL: $part: $key $a in STEP, $b in STL"; status=1; }
+  done
+  grep -q '^manifold = yes' "$work/step.info" || { echo "FAIL: $part.step is not manifold to the slicer"; status=1; }
+  echo "$line"
+  count=$((count + 1))
+done
+[[ $count -eq 5 ]] || { echo "FAIL: $count STEP files, not 5 (links and assembly)"; status=1; }
+exit $status

@@ -23,9 +23,6 @@ add_executable(screwmesh main.cpp)
 target_compile_definitions(screwmesh PRIVATE SCREWMESH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(screwmesh PRIVATE screwmesh_cli CLI11::CLI11 screwmesh_warnings)
 
-# The optional modules, once they exist, are reachable from the subcommands.
-foreach(module mesh export raytrace figures pipeline)
-  if(TARGET screwmesh_${module})
-    target_link_libraries(screwmesh_cli PUBLIC screwmesh_${module})
-  endif()
-endforeach()
+# The subcommands call every library module.
+target_link_libraries(screwmesh_cli PUBLIC screwmesh_mesh screwmesh_export screwmesh_raytrace screwmesh_figures
+  screwmesh_pipeline)

@@ -30,11 +30,9 @@ add_test(NAME self_contained COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_self
 add_test(NAME readme_samples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_samples.sh
          $<TARGET_FILE:screwmesh> ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme_samples PROPERTIES TIMEOUT 300 LABELS samples)
-# Suites of the optional modules, once their library exists.
+# A suite per library module.
 foreach(suite mesh export raytrace figures pipeline)
-  if(TARGET screwmesh_${suite})
-    screwmesh_test_suite(${suite}_tests ${suite} screwmesh_${suite})
-  endif()
+  screwmesh_test_suite(${suite}_tests ${suite} screwmesh_${suite})
 endforeach()
 # The renderer's, the presets' and the run's tests once per instruction set Embree may pick on
 # users' CPUs (issue 13): one ctest each, skipped where this CPU lacks it (tests/run_with_isa.sh).

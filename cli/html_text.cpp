@@ -1,5 +1,7 @@
 #include "html_text.h"
 
+#include <cstdio>
+
 #include <cctype>
 
 namespace screwmesh::cli {
@@ -41,6 +43,20 @@ std::string url_path(const std::string& path) {
     }
   }
   return out;
+}
+
+std::string shown_text(const json& v, bool scientific) {
+  if (v.is_number_float()) {
+    // 29.999999999999993 → 30: ten significant digits are more than any figure of the papers has,
+    // and drop the last bits of rounding; a residual is an order of magnitude (1.2e-15).
+    char text[32];
+    std::snprintf(text, sizeof text, scientific ? "%.1e" : "%.10g", v.get<double>());
+    return text;
+  }
+  if (!v.is_array()) return value_text(v);
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + shown_text(v[i], scientific);
+  return out + "]";
 }
 
 }  // namespace screwmesh::cli

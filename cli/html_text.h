@@ -13,6 +13,9 @@ std::string html_escape(const std::string& text);
 // form (the same digits as report.json), an array as "[x, y, z]" (JSON), a string alone unquoted.
 // So the page's numbers are report.json's numbers, not a rounding of them.
 std::string value_text(const json& v);
+// v as the page shows it to a person: each float to ten significant digits, or in scientific
+// notation with two (a residual); strings and integers as value_text.
+std::string shown_text(const json& v, bool scientific);
 
 // A relative file path as a URL path (href, src): every byte but letters, digits, "-._~/"
 // percent-encoded, so a part named "a b#1" still links to its file.

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "html_text.h"
+#include "report_guide.h"
 #include "report_sources.h"
 #include "report_tables.h"
 
@@ -82,7 +83,7 @@ std::string figures_section(const json& manifest) {
   return section("figures", "Figures", "<div class=\"figures\">\n" + body + "</div>\n");
 }
 
-std::string files_section(const json& manifest) {
+std::string files_section(const json& report, const json& manifest) {
   std::string rows;
   const json& outputs = manifest["outputs"];
   for (std::size_t i = 0; i < outputs.size(); ++i) {
@@ -99,7 +100,7 @@ std::string files_section(const json& manifest) {
       "self-intersections and of positive volume before it was written</caption>\n"
       "<tr><th>file</th><th>part</th><th>format</th><th>triangles</th><th>validity</th></tr>\n" + rows + "</table>\n";
   body += "<p>Also: " + link("report.json") + " (every number above) and " + link("manifest.json") + " (this list).</p>\n";
-  return section("files", "Files", body);
+  return section("files", "Files", body + parts_guide(report, manifest));
 }
 
 }  // namespace
@@ -122,11 +123,11 @@ std::string report_html(const ReportPage& page) {
   html += view_section(page);
   html += task_section(page.spec, page.report);
   html += section("results", "Results",
-                  "<p class=\"note\">Numbers as report.json holds them (17 significant digits at most); u is the "
-                  "task's length unit.</p>\n" + results);
+                  "<p class=\"note\">Numbers to ten significant digits, residuals to two in scientific notation; "
+                  "hover a number for its full value, as report.json holds it. u is the task's length unit.</p>\n" + results);
   html += section("proof", "Proof", proof + (proof.starts_with("<table") ? verdict : ""));
   html += figures_section(page.manifest);
-  html += files_section(page.manifest);
+  html += files_section(page.report, page.manifest);
   html += section("other", "Every other number", tables.rest());
   html += "</main>\n";
   if (page.view && page.viewer_bundled)

@@ -65,7 +65,10 @@ std::string ReportTables::cell(const std::string& ptr) {
   shown_.insert(ptr);
   // A vector may wrap between its numbers, a sentence between its words.
   const char* kind = report_.at(p).is_array() ? "num vec" : report_.at(p).is_string() ? "num text" : "num";
-  return std::string("<td class=\"") + kind + "\" data-ptr=\"" + html_escape(ptr) + "\">" + html_escape(value_text(report_.at(p))) + "</td>";
+  // The digits that matter shown, the full value (report.json's) on hover (issue 27).
+  const std::string full = value_text(report_.at(p)), shown = shown_text(report_.at(p), ptr.find("residual") != std::string::npos);
+  return std::string("<td class=\"") + kind + "\" data-ptr=\"" + html_escape(ptr) + "\"" +
+         (shown == full ? "" : " title=\"" + html_escape(full) + "\"") + ">" + html_escape(shown) + "</td>";
 }
 
 std::string ReportTables::table(const std::string& id, const std::string& caption, const std::vector<std::string>& header,
@@ -185,7 +188,7 @@ std::string ReportTables::assembly_tables() {
   std::string out = key_values("assembly", "The assembly's motion (input angle from the build pose, position 1)", a,
                                {{"full_turn", "turns fully"}, {"why_not_full_turn", "why not a full turn"},
                                 {"certified", "certified at every angle, not at samples"},
-                                {"min_clearance_mm", "least clearance between two links"},
+                                {"min_clearance_mm", "least clearance between two links (the joints' own gaps aside)"},
                                 {"min_clearance_at/input_angle_deg", "… at the input angle"},
                                 {"min_clearance_at/links", "… between the links"},
                                 {"joint_clearance_mm/radial", "joint clearance, radial"},
@@ -193,6 +196,10 @@ std::string ReportTables::assembly_tables() {
                                 {"input_angle_deg", "input angle of the assembly's files"}, {"samples", "angles tried"}});
   if (!report_.contains(Ptr(a + "/min_clearance_mm")))
     out += "<p class=\"note\">This report.json holds no clearance (<code>min_clearance_mm</code>).</p>\n";
+  else  // issue 27: links 3 and 4 share a joint whose gaps are smaller than the least clearance
+    out += "<p class=\"note\" id=\"joint-gaps\">The least clearance is between parts of two links apart from "
+           "their joint: at each joint the pin turns in its mate's ring at its own gaps, the joint clearances "
+           "above (radial and axial), which hold at every angle and are not part of that figure.</p>\n";
   std::vector<std::string> rows;
   const json& ranges = report_.at(Ptr(a + "/collision_free_ranges_deg"));
   for (std::size_t i = 0; i < ranges.size(); ++i) {

@@ -64,16 +64,22 @@
     const mixer = clip ? new T.AnimationMixer(root) : null;
     if (mixer) mixer.clipAction(clip).play();
 
-    // Frame the camera on everything the motion sweeps (the box at a few times of the cycle).
+    // Frame the camera on the bounding sphere of everything the motion sweeps, at every key of the
+    // cycle: the sphere fits the narrower of the two fields of view, so no pose leaves the canvas.
     const box = new T.Box3();
-    for (let k = 0; k <= (clip ? 8 : 0); ++k) {
-      if (mixer) mixer.setTime(clip.duration * k / 8);
+    const keys = clip ? clip.tracks[0].times : [0];
+    for (const t of keys) {
+      if (mixer) mixer.setTime(t);
       root.updateMatrixWorld(true);
       box.union(new T.Box3().setFromObject(root));
     }
+    if (mixer) mixer.setTime(0);
+    resize();  // the canvas's aspect, not the camera's initial 1
+    // The box's bounding sphere: its centre, half its diagonal (the bundle has no T.Sphere).
     const centre = box.getCenter(new T.Vector3());
     const radius = Math.max(box.getSize(new T.Vector3()).length() / 2, 1e-6);
-    const distance = radius / Math.sin((camera.fov * Math.PI) / 360) * 0.62;
+    const half = Math.min((camera.fov * Math.PI) / 360, Math.atan(Math.tan((camera.fov * Math.PI) / 360) * camera.aspect));
+    const distance = (radius / Math.sin(half)) * 1.05;
     camera.position.copy(centre).add(new T.Vector3(1.0, 0.7, 1.3).normalize().multiplyScalar(distance));
     camera.near = distance / 100;
     camera.far = distance * 10;

@@ -62,16 +62,23 @@ async function compare(decoder, a, b) {
       c.height = img.height;
       const g = c.getContext('2d');
       g.drawImage(img, 0, 0);
-      return g.getImageData(0, 0, c.width, c.height).data;
+      return g.getImageData(0, 0, c.width, c.height);
     };
-    const p = await decode(a64), q = await decode(b64);
+    const pi = await decode(a64), p = pi.data, q = (await decode(b64)).data;
     const far = (x, i, y, j) => Math.abs(x[i] - y[j]) > 24 || Math.abs(x[i + 1] - y[j + 1]) > 24 || Math.abs(x[i + 2] - y[j + 2]) > 24;
-    let drawn = 0, changed = 0;
+    let drawn = 0, changed = 0, top = Infinity, bottom = -Infinity;
     for (let i = 0; i < p.length; i += 4) {
-      if (far(p, i, p, 0)) ++drawn;
+      if (far(p, i, p, 0)) {
+        ++drawn;
+        const row = Math.floor(i / 4 / pi.width);
+        top = Math.min(top, row);
+        bottom = Math.max(bottom, row);
+      }
       if (q.length === p.length && far(p, i, q, i)) ++changed;
     }
-    return { drawn: drawn / (p.length / 4), changed: q.length === p.length ? changed / (p.length / 4) : 1 };
+    // middle: the drawn rows' middle as a fraction of the height (0.5: centred).
+    return { drawn: drawn / (p.length / 4), changed: q.length === p.length ? changed / (p.length / 4) : 1,
+             middle: (top + bottom) / 2 / pi.height };
   }, [a.toString('base64'), b.toString('base64')]);
 }
 const pct = (x) => (100 * x).toFixed(2) + '%';
@@ -98,6 +105,8 @@ async function checkReport(browser, decoder, dir) {
   await page.waitForTimeout(1000);
   const ab = await compare(decoder, a, await canvas.screenshot());
   check(ab.drawn > 0.01, name + ': canvas not blank (' + pct(ab.drawn) + ' drawn)');
+  // Issue 27: framed by its bounding sphere, the model is centred (the second sample's sat in the upper half).
+  check(Math.abs(ab.middle - 0.5) < 0.12, name + ': the model is centred in the canvas (its middle at ' + pct(ab.middle) + ' of the height)');
   // A linkage moves when the run wrote its motion; a cylindroid task has no linkage. A run whose
   // report.json has an assembly has links and a collision-free range (else it exits 3), so it
   // must have written motion.glb; a synthesis without links (no assembly) may stand still.
@@ -133,7 +142,8 @@ async function checkReport(browser, decoder, dir) {
 
   // The tables hold report.json's and manifest.json's values, exactly.
   const cells = await page.evaluate(() => Array.from(document.querySelectorAll('[data-ptr], [data-manifest]'))
-    .map((c) => ({ ptr: c.dataset.ptr, mptr: c.dataset.manifest, text: c.textContent })));
+    .map((c) => ({ ptr: c.dataset.ptr, mptr: c.dataset.manifest, text: c.getAttribute('title') ?? c.textContent,
+      shown: c.textContent })));
   let wrong = 0;
   const shown = new Set();
   for (const c of cells) {
@@ -142,6 +152,12 @@ async function checkReport(browser, decoder, dir) {
       const v = at(report, c.ptr);
       const ok = typeof v === 'string' ? c.text === v : (() => { try { return same(JSON.parse(c.text), v); } catch (e) { return false; } })();
       if (!ok && ++wrong <= 5) console.log('  ' + name + ': ' + c.ptr + ' shows ' + c.text + ', report.json holds ' + JSON.stringify(v));
+      // Issue 27: the cell shows the digits that matter (29.999999999999993 as 30), the full value on hover.
+      if (typeof v === 'number' && !/residual/.test(c.ptr)) {
+        const near = Math.abs(Number(c.shown) - v) <= 1e-9 * Math.max(1, Math.abs(v));
+        if (!(near && c.shown.replace(/[-.e+]/g, '').replace(/^0+/, '').length <= 12) && ++wrong <= 5)
+          console.log('  ' + name + ': ' + c.ptr + ' shows ' + c.shown + ' for ' + v);
+      }
     } else {
       const v = at(manifest, c.mptr);
       const ok = typeof v === 'boolean' ? c.text === (v ? '\u2713 valid' : '\u2717 invalid') : same(JSON.parse(c.text), v);
@@ -166,6 +182,12 @@ async function checkReport(browser, decoder, dir) {
     return !shownFigures.links.includes(src);
   });
   check(badFigures.length === 0, name + ': every figure is shown (not: ' + badFigures.map((f) => f.path).join(', ') + ')');
+  // Issue 27: at a 1200 px window no table scrolls sideways (the relative screws' `kind` hid there).
+  await page.setViewportSize({ width: 1200, height: 900 });
+  const wide = await page.evaluate(() => Array.from(document.querySelectorAll('table'))
+    .filter((t) => t.scrollWidth > t.clientWidth + 1 || t.getBoundingClientRect().right > document.documentElement.clientWidth + 1)
+    .map((t) => (t.closest('section') || t).id + ' ' + t.scrollWidth + ' px'));
+  check(wide.length === 0, name + ': no table is wider than a 1200 px window (' + wide.slice(0, 5).join(', ') + ')');
   check(errors.length === 0, name + ': no console error nor failed load (' + errors.slice(0, 5).join('; ') + ')');
   await page.close();
   console.log('  ' + name + ': ' + ((Date.now() - t0) / 1000).toFixed(1) + ' s in the browser');

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_runner.h"
 #include "json_io.h"
 #include "run_spec.h"
@@ -16,9 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kTask = R"("task": {"relative_screws": [
-  {"direction": [0, 0, 1], "point": [0, 0, 0], "angle_deg": 40, "translation": 0.8},
-  {"direction": [0.5, 0, 0.8660254037844386], "point": [0, 1, 0], "angle_deg": 70, "translation": 0.6}]})";
+// The default sample's task (Tsai and Roth's relative screws), as a member of a spec.
+const std::string kTask =
+    "\"task\": " + nlohmann::json::parse(slurp(fs::path(SCREWMESH_SOURCE_DIR) / "samples" / "default.json"))["task"].dump();
 const std::string kIdentity = R"({"transform": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})";
 
 class CliHostileInputs : public ScratchDir {

@@ -45,12 +45,13 @@ std::string page_of(const json& report, const json& spec = {{"description", "d"}
   return cli::report_html({spec, report, manifest(), cli::ReportView{"motion.glb", true, {0.0, 1.0}, ""}, true});
 }
 
-// Every (pointer, text) of a cell naming a pointer into report.json.
+// Every (pointer, full text) of a cell naming a pointer into report.json: the value on hover (its
+// title) when the cell shows fewer digits, else the cell's text.
 std::vector<std::pair<std::string, std::string>> cells(const std::string& html) {
   std::vector<std::pair<std::string, std::string>> out;
-  const std::regex cell(R"re(data-ptr="([^"]*)">([^<]*)</td>)re");
+  const std::regex cell(R"re(data-ptr="([^"]*)"(?: title="([^"]*)")?>([^<]*)</td>)re");
   for (auto it = std::sregex_iterator(html.begin(), html.end(), cell); it != std::sregex_iterator(); ++it)
-    out.emplace_back((*it)[1], (*it)[2]);
+    out.emplace_back((*it)[1], (*it)[2].matched ? (*it)[2] : (*it)[3]);
   return out;
 }
 
@@ -82,7 +83,12 @@ TEST(ReportHtml, CellsHoldReportJsonsValuesExactlyAndShowEveryOne) {
   all.erase("/task_kind");  // in the task section, as text
   for (const std::string& p : all) EXPECT_TRUE(pointers.count(p)) << p << " is not shown";
   EXPECT_TRUE(pointers.count("/assembly/min_clearance_mm"));
-  EXPECT_NE(page_of(report).find(">0.30000000000000004</td>"), std::string::npos);
+  // Issue 27: shown to the digits that matter, the full value on hover; residuals as magnitudes.
+  const std::string page = page_of(report);
+  EXPECT_NE(page.find(" title=\"0.30000000000000004\">0.3</td>"), std::string::npos);
+  EXPECT_EQ(page.find(">0.30000000000000004</td>"), std::string::npos);
+  const std::regex residual(R"re(data-ptr="[^"]*residual[^"]*"(?: title="[^"]*")?>(-?[0-9]\.[0-9]e[-+][0-9]+)</td>)re");
+  EXPECT_TRUE(std::regex_search(page, residual)) << "a residual in scientific notation";
 }
 
 TEST(ReportHtml, ResidualsAreMarkedAgainstTheirTolerance) {
@@ -98,7 +104,7 @@ TEST(ReportHtml, ResidualsAreMarkedAgainstTheirTolerance) {
   EXPECT_NE(bad.find("id=\"verdict\">A residual exceeds its tolerance"), std::string::npos);
   EXPECT_EQ(std::count(bad.begin(), bad.end(), '\n'), std::count(good.begin(), good.end(), '\n')) << "no row added";
   const auto mark = [&](const std::string& key) {
-    const std::regex row(key + "\">[^<]*</td><td class=\"num tolerance\">[^<]*</td><td class=\"(pass|fail)\">");
+    const std::regex row(key + "\"[^>]*>[^<]*</td><td class=\"num tolerance\">[^<]*</td><td class=\"(pass|fail)\">");
     std::smatch m;
     return std::regex_search(bad, m, row) ? m[1].str() : "none";
   };

@@ -9,6 +9,7 @@
 
 #include "cli_runner.h"
 #include "output_folder_fixture.h"
+#include "report_guide.h"
 #include "report_html.h"
 #include "scratch_dir.h"
 #include "simple_meshes.h"
@@ -89,6 +90,25 @@ TEST(ReportHtml, CellsHoldReportJsonsValuesExactlyAndShowEveryOne) {
   EXPECT_EQ(page.find(">0.30000000000000004</td>"), std::string::npos);
   const std::regex residual(R"re(data-ptr="[^"]*residual[^"]*"(?: title="[^"]*")?>(-?[0-9]\.[0-9]e[-+][0-9]+)</td>)re");
   EXPECT_TRUE(std::regex_search(page, residual)) << "a residual in scientific notation";
+}
+
+// Issue 27: the least clearance leaves the joints' own gaps apart, and the page says so.
+TEST(ReportHtml, TheLeastClearanceSaysTheJointsGapsAreApart) {
+  const std::string page = page_of(synthesis_report());
+  EXPECT_NE(page.find("id=\"joint-gaps\""), std::string::npos);
+  EXPECT_NE(page.find("the joints' own gaps aside"), std::string::npos);
+}
+
+// Issue 27: what the printed parts are, the printability verdict in words, how to use the coupon.
+TEST(ReportHtml, ThePrintedPartsAreExplained) {
+  const json report = {{"print", {{"verdict", "fused"}, {"written", false}, {"refusal", "link-1 <fuses>"}}},
+                       {"kit", {{"parts", json::array({{{"verdict", "free"}}, {{"verdict", "needs support"}}})}, {"written", false}}}};
+  const json files = {{"outputs", json::array({{{"part", "assembly"}}, {{"part", "clearance-coupon"}}})}};
+  const std::string guide = cli::parts_guide(report, files);
+  for (const char* words : {"<code>assembly.*</code>", "would fuse", "<b>not written</b>: link-1 &lt;fuses&gt;",
+                            "1 of 2 parts print free", "<b>Print it first</b>", "<code>clearance_mm</code>"})
+    EXPECT_NE(guide.find(words), std::string::npos) << words;
+  EXPECT_EQ(cli::parts_guide(json::object(), {{"outputs", json::array({{{"part", "link-1"}}})}}), "");
 }
 
 TEST(ReportHtml, ResidualsAreMarkedAgainstTheirTolerance) {

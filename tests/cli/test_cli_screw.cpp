@@ -57,7 +57,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"transform": [[1,0.1,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "transform: rotation part is not orthonormal"},
         BadCase{R"({"transform": [[-1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "transform: rotation part has determinant"},
         BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]})", "transform: last row"},
-        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,1e999],[0,0,0,1]]})", "out of the range of a double"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,1e999],[0,0,0,1]]})", "transform[2][3]: 1e999 is out of range"},
         BadCase{R"({"transform": [[1,0,0,0],[0,1,0,0],[0,0,1,"x"],[0,0,0,1]]})", "transform[2][3]: expected a number"},
         BadCase{R"({"transform": [[1,0,0],[0,1,0],[0,0,1]]})", "transform: expected a 4×4"},
         BadCase{R"({"transfrom": []})", "transfrom: unknown key (did you mean \"transform\"?)"},
@@ -66,7 +66,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"transform": [[1,0,0,NaN],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "malformed JSON"},
         // Inf has no JSON literal; an overflowing literal of either sign is refused by range
         BadCase{R"({"transform": [[1,0,0,Infinity],[0,1,0,0],[0,0,1,0],[0,0,0,1]]})", "malformed JSON"},
-        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,-1e400],[0,0,1,0],[0,0,0,1]]})", "out of the range of a double"},
+        BadCase{R"({"transform": [[1,0,0,0],[0,1,0,-1e400],[0,0,1,0],[0,0,0,1]]})", "transform[1][3]: -1e400 is out of range"},
         // zero entries: a zero rotation part, a zero row, the all-zero matrix
         BadCase{R"({"transform": [[0,0,0,1],[0,0,0,2],[0,0,0,3],[0,0,0,1]]})", "transform: rotation part is not orthonormal"},
         BadCase{R"({"transform": [[1,0,0,0],[0,0,0,0],[0,0,1,0],[0,0,0,1]]})", "transform: rotation part is not orthonormal"},

@@ -1,4 +1,4 @@
-// screwmesh check FILE... (or - for standard input): the validity of mesh files (CONTRACT.md), and
+// screwmesh check FILE... (or - for standard input): the validity of mesh files (docs/cli.md), and
 // with --print their printability. Every file is read before any output, so that an unreadable
 // file gives exit 2 and one error line, not a partial report.
 #include <algorithm>

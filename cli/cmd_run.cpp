@@ -1,4 +1,4 @@
-// screwmesh run [SPEC...] --out DIR [--jobs N] [--threads N]: the main job (CONTRACT.md), one
+// screwmesh run [SPEC...] --out DIR [--jobs N] [--threads N]: the main job (docs/cli.md), one
 // folder per spec in a batch, N specs at a time, in a worker process; the output folder
 // (OutputFolder) is locked, staged and committed by this one (docs/output_folder.md).
 #include <algorithm>

@@ -13,7 +13,7 @@ namespace screwmesh::cli {
 
 namespace fs = std::filesystem;
 
-// spec → pipeline → files, all staged; the manifest lists what was written (CONTRACT.md).
+// spec → pipeline → files, all staged; the manifest lists what was written (docs/cli.md).
 JobOutcome run_spec_json(const json& spec_json, const std::string& spec_name, const fs::path& out_dir,
                          const JobProgress& progress) {
   JobOutcome o{spec_name, out_dir, 0, "", 0, 0};

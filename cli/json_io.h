@@ -1,5 +1,5 @@
 #pragma once
-// Reading the contract's JSON shapes (../shared/CONTRACT.md) with errors that name the JSON path,
+// Reading the contract's JSON shapes (docs/cli.md) with errors that name the JSON path,
 // and writing them back at full double precision.
 #include <cstdint>
 #include <initializer_list>

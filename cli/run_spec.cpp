@@ -119,12 +119,6 @@ void require_bounded_rendering(const std::vector<pipeline::FigureRequest>& figur
   }
 }
 
-// The formats the spec names (or the default four), as the export module knows them.
-std::vector<export_::MeshFormat> formats_of(const json& j) {
-  const std::vector<std::string> names = j.contains("formats") ? list_of(j["formats"], "formats", kFormats)
-                                                               : std::vector<std::string>{"stl", "3mf", "glb", "obj"};
-  std::vector<export_::MeshFormat> out;
-  for (const std::string& n : names) out.push_back(*export_::parse_format(n));
 // The files a figure writes: figures/STEM.EXT, or STEM-0000.EXT … STEM-(frames − 1).EXT for an
 // image sequence (frames asked for, or a preset that only moves: 24 frames, run_job's default).
 struct FigureFiles {
@@ -169,6 +163,12 @@ void require_distinct_files(const std::vector<pipeline::FigureRequest>& figures,
     }
 }
 
+// The formats the spec names (or the default four), as the export module knows them.
+std::vector<export_::MeshFormat> formats_of(const json& j) {
+  const std::vector<std::string> names = j.contains("formats") ? list_of(j["formats"], "formats", kFormats)
+                                                               : std::vector<std::string>{"stl", "3mf", "glb", "obj"};
+  std::vector<export_::MeshFormat> out;
+  for (const std::string& n : names) out.push_back(*export_::parse_format(n));
   return out;
 }
 
@@ -221,6 +221,7 @@ RunSpec parse_run_spec(const json& j) {
     const json& figs = j["figures"];
     if (!figs.is_array()) throw InputError("figures", "expected an array of figure objects");
     for (std::size_t i = 0; i < figs.size(); ++i) job.figures.push_back(parse_figure(figs[i], index_path("figures", i), i));
+    require_distinct_files(job.figures, figs);
     require_bounded_rendering(job.figures);
   }
   const std::string task_path = child_path("task", s.task_kind);
@@ -231,7 +232,6 @@ RunSpec parse_run_spec(const json& j) {
 core::InputError at_spec_path(const core::InputError& e, const std::string& task_kind) {
   const std::string& f = e.field_path;
   if (f != "task" && f.rfind("task.", 0) != 0) return e;  // options and figures: named as in the spec
-    require_distinct_files(job.figures, figs);
   const std::string kind_path = child_path("task", task_kind);
   if (f == "task") return core::InputError(kind_path, e.reason);
   // A member ("g1", "s13", "positions[1]") in the contract's words; those that are the kind's key

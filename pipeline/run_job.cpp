@@ -52,7 +52,7 @@ void require_valid(const Model& model) {
 // motion.glb's pace: the input joint turns 60° a second, a full turn in 6 s.
 constexpr double kMotionDegreesPerSecond = 60.0;
 
-// DIR/motion.glb: the links through the motion's keys, key 0 at time 0 (CONTRACT.md). Its links
+// DIR/motion.glb: the links through the motion's keys, key 0 at time 0 (docs/cli.md). Its links
 // need no check of their own: the collision sweep that found the keys' range counts a link that
 // is not a valid solid as colliding everywhere, so a motion exists only for valid links.
 MeshOutput motion_stage(const LinkageMotion& motion, const fs::path& root, core::AtomicOutput& out) {

@@ -92,7 +92,7 @@ TEST_F(CliLimits, CommandLineMistakesAreNamed) {
   const auto unknown = run_cli("chek x.stl");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_EQ(unknown.err, "screwmesh: error: unknown subcommand \"chek\" (did you mean \"check\"?); the subcommands are "
-                         "check, screw, run, cylindroid, synth\n");
+                         "check, screw, run, cylindroid, synth, sweep\n");
   const auto far = run_cli("frobnicate");
   EXPECT_NE(far.err.find("unknown subcommand \"frobnicate\"; the subcommands are"), std::string::npos) << far.err;
   for (const char* jobs : {"0", "-3", "1e400", "99999999999999999999"}) {

@@ -150,7 +150,12 @@ std::string random_task_line(std::uint64_t seed, std::uint64_t index) {
                    {"angle_deg", angle_deg},
                    {"translation", s.translation}};
   };
-  const ordered line = {{"id", "s" + std::to_string(seed) + "-" + std::to_string(index)},
+  // The id built by appending: GCC 12 warns falsely (-Wrestrict) on "s" + std::string.
+  std::string id = "s";
+  id += std::to_string(seed);
+  id += '-';
+  id += std::to_string(index);
+  const ordered line = {{"id", id},
                         {"relative_screws", {displacement(t.task.s12, t.angle12_deg), displacement(t.task.s13, t.angle13_deg)}}};
   return line.dump();
 }

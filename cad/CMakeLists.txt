@@ -5,4 +5,4 @@ find_package(OpenCASCADE CONFIG REQUIRED)
 screwmesh_module(cad)
 target_include_directories(screwmesh_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(screwmesh_cad PUBLIC screwmesh_geom
-                      PRIVATE TKernel TKMath TKG3d TKBRep TKTopAlgo TKPrim TKBO TKShHealing TKXSBase TKSTEP)
+                      PRIVATE TKernel TKMath TKG3d TKGeomBase TKBRep TKTopAlgo TKPrim TKBO TKOffset TKShHealing TKXSBase TKSTEP)

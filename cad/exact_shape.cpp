@@ -4,11 +4,15 @@
 #include <string>
 #include <vector>
 
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
+#include <BRepBuilderAPI_MakeSolid.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepLib.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeRevol.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
@@ -17,6 +21,8 @@
 #include <TopoDS.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Trsf.hxx>
+
+#include "hull_shape.h"
 
 namespace screwmesh::cad {
 namespace {
@@ -49,6 +55,25 @@ TopoDS_Shape revolved_shape(const geom::RevolvedProfile& p, const StepSolid& s) 
   return revol.Shape();
 }
 
+// The polyhedron as planar faces sewn into one closed shell, its solid turned outward.
+TopoDS_Shape polyhedron_shape(const geom::PlanarPolyhedron& p, const StepSolid& s) {
+  BRepBuilderAPI_Sewing sewing(1e-7);
+  for (const std::vector<int>& f : p.faces) {
+    BRepBuilderAPI_MakePolygon loop;
+    for (const int v : f) loop.Add(point(p.vertices.at(std::size_t(v))));
+    loop.Close();
+    BRepBuilderAPI_MakeFace face(loop.Wire(), true);
+    if (!loop.IsDone() || !face.IsDone()) fail(s, "a polyhedron's face is no plane polygon");
+    sewing.Add(face.Face());
+  }
+  sewing.Perform();
+  const TopoDS_Shape sewn = sewing.SewedShape();
+  if (sewn.ShapeType() != TopAbs_SHELL) fail(s, "a polyhedron's faces do not close one shell");
+  TopoDS_Solid solid = BRepBuilderAPI_MakeSolid(TopoDS::Shell(sewn)).Solid();
+  BRepLib::OrientClosedSolid(solid);
+  return solid;
+}
+
 // The one solid of a shape, or a failure naming the solid.
 TopoDS_Solid only_solid(const TopoDS_Shape& shape, const StepSolid& s) {
   TopoDS_Solid found;
@@ -76,6 +101,23 @@ TopoDS_Shape fused(const std::vector<TopoDS_Shape>& pieces, const StepSolid& s) 
   return unify.Shape();
 }
 
+// The solid less its holes, in one boolean, faces of one surface merged.
+TopoDS_Shape cut(const TopoDS_Shape& shape, const StepSolid& s) {
+  if (s.solid.holes.empty()) return shape;
+  TopTools_ListOfShape arguments, tools;
+  arguments.Append(shape);
+  for (const geom::ConvexHullSolid& h : s.solid.holes) tools.Append(hull_shape(h, s.name));
+  BRepAlgoAPI_Cut cutter;
+  cutter.SetArguments(arguments);
+  cutter.SetTools(tools);
+  cutter.SetRunParallel(false);
+  cutter.Build();
+  if (!cutter.IsDone() || cutter.HasErrors()) fail(s, "OpenCASCADE's cut of its holes failed");
+  ShapeUpgrade_UnifySameDomain unify(cutter.Shape(), true, true, false);
+  unify.Build();
+  return unify.Shape();
+}
+
 gp_Trsf trsf(const geom::RigidTransform& t) {
   const geom::Mat3& r = t.rotation;
   gp_Trsf out;
@@ -90,8 +132,10 @@ TopoDS_Solid exact_shape(const StepSolid& s) {
   std::vector<TopoDS_Shape> pieces;
   for (const geom::RoundRod& r : s.solid.rods) pieces.push_back(rod_shape(r));
   for (const geom::RevolvedProfile& p : s.solid.lathes) pieces.push_back(revolved_shape(p, s));
-  if (pieces.empty()) fail(s, "no rod or turned profile");
-  const TopoDS_Shape placed = BRepBuilderAPI_Transform(fused(pieces, s), trsf(s.placement), true).Shape();
+  for (const geom::PlanarPolyhedron& p : s.solid.polyhedra) pieces.push_back(polyhedron_shape(p, s));
+  for (const geom::ConvexHullSolid& h : s.solid.hulls) pieces.push_back(hull_shape(h, s.name));
+  if (pieces.empty()) fail(s, "no rod, turned profile, polyhedron or hull");
+  const TopoDS_Shape placed = BRepBuilderAPI_Transform(cut(fused(pieces, s), s), trsf(s.placement), true).Shape();
   const TopoDS_Solid solid = only_solid(placed, s);
   if (!BRepCheck_Analyzer(solid).IsValid()) fail(s, "OpenCASCADE's BRepCheck finds the solid invalid");
   return solid;

@@ -7,6 +7,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "step_parts.h"
+
 #include "screwmesh/core/input_error.h"
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/figures/figure_palette.h"
@@ -45,10 +47,16 @@ struct PrintCandidate {
   mesh::PrintOrientation orientation;
 };
 
+// The four links as placed for the print, and each one's motion from the build pose.
+struct PrintLayout {
+  std::array<core::TriangleMesh, 4> links;
+  std::array<geom::RigidTransform, 4> moves;
+};
+
 // The print: kKeysTried keys evenly spread over the motion (a full turn's last key repeats its
 // first), each turned by print_orientation; the pose with the least overhang area (then the
-// lowest) whose links do not collide: the four links as placed.
-std::array<core::TriangleMesh, 4> print_of(const LinkageMotion& motion) {
+// lowest) whose links do not collide.
+PrintLayout print_of(const LinkageMotion& motion) {
   const std::size_t n = motion.theta_deg.size() - (motion.full_turn && motion.theta_deg.size() > 1 ? 1 : 0);
   std::vector<PrintCandidate> c;
   for (int i = 0; i < kKeysTried; ++i) {
@@ -66,8 +74,11 @@ std::array<core::TriangleMesh, 4> print_of(const LinkageMotion& motion) {
   for (const PrintCandidate& p : c) {
     const auto links = links_at(motion, p.key);
     if (mesh::colliding_links(links).empty()) {
-      std::array<core::TriangleMesh, 4> placed;
-      for (int i = 0; i < 4; ++i) placed[i] = mesh::transform_mesh(links[i], p.orientation.placement);
+      PrintLayout placed;
+      for (int i = 0; i < 4; ++i) {
+        placed.links[i] = mesh::transform_mesh(links[i], p.orientation.placement);
+        placed.moves[i] = p.orientation.placement * motion.poses[p.key][i];
+      }
       return placed;
     }
   }
@@ -108,15 +119,20 @@ void add_print_parts(Model& m, const Task& task, const ModelOptions& options) {
     if (solid == kPrint) {
       if (!makes(task, kPrint)) throw core::InputError("solids", "\"print\" needs a three-position task");
       if (!m.motion) throw core::InputError("solids", "\"print\": the links collide at every pose");
-      const auto links = print_of(*m.motion);
-      m.report.print = print_report(links);
-      if (m.report.print->refusal.empty()) m.parts.push_back({kPrint, joined(links), kPalette.links[1]});
+      const PrintLayout print = print_of(*m.motion);
+      m.report.print = print_report(print.links);
+      if (m.report.print->refusal.empty()) {  // written, in every format, or in none
+        m.parts.push_back({kPrint, joined(print.links), kPalette.links[1]});
+        m.exact[kPrint] = exact_print(*m.motion, print.moves);
+      }
     } else if (solid == kCoupon) {
       // The coupon calibrates the radial clearance of the joints the links have: their axial gap.
       mesh::ClearanceCouponOptions o;
       o.chordal_error = options.chordal_error_mm;
       o.axial_gap = options.axial_clearance_mm;
-      m.parts.push_back({kCoupon, mesh::clearance_coupon(o).mesh, kPalette.links[3]});
+      mesh::ClearanceCoupon coupon = mesh::clearance_coupon(o);
+      m.parts.push_back({kCoupon, std::move(coupon.mesh), kPalette.links[3]});
+      m.exact[kCoupon] = exact_coupon(coupon.joints);
     }
   }
 }

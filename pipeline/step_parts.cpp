@@ -13,10 +13,11 @@ namespace {
 
 // Why a solid has no exact B-rep, or "" when it has one.
 std::string inexact(const std::string& solid) {
-  if (solid == "links" || solid == "assembly" || solid == "mjcf") return "";  // mjcf writes no part file
+  for (const char* exact : {"links", "assembly", "print", "tetrahedron", "clearance-coupon", "mjcf"})  // mjcf writes no part file
+    if (solid == exact) return "";
   if (solid == "cylindroid" || solid == "cylindroid-strings")
     return "its surface (Ramahi-Tokad eq. 38) is no plane, cylinder or cone, and no B-spline of it is made";
-  return "its exact B-rep is not built yet (only links and assembly are)";
+  return "its exact B-rep is not built yet (links, assembly, print, tetrahedron and clearance-coupon have one)";
 }
 
 }  // namespace
@@ -37,6 +38,29 @@ void add_exact_links(Model& m, const mesh::BennettLinkParts& links, const std::a
     assembly.push_back({name, s, mesh::link_motion(links, i, assembled_axes)});
   }
   m.exact["assembly"] = std::move(assembly);
+}
+
+geom::ExactSolid exact_polyhedron(const core::TriangleMesh& mesh) {
+  geom::PlanarPolyhedron p{mesh.vertices, {}};
+  for (const auto& t : mesh.triangles) p.faces.push_back({int(t[0]), int(t[1]), int(t[2])});
+  geom::ExactSolid s;
+  s.polyhedra.push_back(std::move(p));
+  return s;
+}
+
+std::vector<cad::StepSolid> exact_coupon(const std::vector<mesh::CouponJoint>& joints) {
+  std::vector<cad::StepSolid> out;
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    out.push_back({"pin-" + std::to_string(k + 1), joints[k].pin});
+    out.push_back({"ring-" + std::to_string(k + 1), joints[k].ring});
+  }
+  return out;
+}
+
+std::vector<cad::StepSolid> exact_print(const LinkageMotion& motion, const std::array<geom::RigidTransform, 4>& moves) {
+  std::vector<cad::StepSolid> out;
+  for (int i = 0; i < 4; ++i) out.push_back({"link-" + std::to_string(i + 1), motion.exact[i], moves[i]});
+  return out;
 }
 
 void move_exact(Model& m, const std::vector<geom::RigidTransform>& moves) {

@@ -25,6 +25,7 @@
 #include "screwmesh/figures/perez_gracia_figures.h"
 #include "side_by_side.h"
 #include "step_parts.h"
+#include "screwmesh/geom/link_solid.h"
 
 namespace screwmesh::pipeline {
 
@@ -192,6 +193,7 @@ std::optional<LinkageMotion> linkage_motion(const mesh::BennettLinkParts& links,
   motion.full_turn = sweep.full_turn;
   const auto parts = link_parts(links.links);
   std::copy(parts.begin(), parts.end(), motion.links.begin());
+  for (int i = 0; i < 4; ++i) motion.exact[i] = geom::link_solid(links.layout, i);  // the print's STEP
   const int steps = std::max(1, int(std::ceil(range[1] - range[0] - 1e-9)));
   for (int k = 0; k <= steps; ++k) {
     const double deg = range[0] + (range[1] - range[0]) * k / steps;
@@ -214,6 +216,7 @@ void add_solids(Model& m, const ModelOptions& options, const geom::BennettPose& 
       m.parts.push_back({"cylindroid", cylindroid_solid, kPalette.surface});
     } else if (solid == "tetrahedron") {
       m.parts.push_back({"tetrahedron", mesh::tetrahedron_solid(pose.feet), kPalette.tetrahedron});
+      m.exact["tetrahedron"] = {{"tetrahedron", exact_polyhedron(m.parts.back().mesh)}};
     } else if (solid == "tetrahedron-frame") {
       m.parts.push_back({"tetrahedron-frame", mesh::tetrahedron_frame(pose.feet, rod, options.chordal_error_mm),
                          kPalette.tetrahedron});

@@ -1,4 +1,5 @@
-// The clearance coupon: lathed pins and rings, the rings' marks fused by a union.
+// The clearance coupon: pins and rings as turned profiles with rods for the rings' marks (the
+// exact solids), lathed and fused by a union for the mesh.
 #include "screwmesh/mesh/clearance_coupon.h"
 
 #include <algorithm>
@@ -70,38 +71,51 @@ JointProfile profile_of(const CouponJoint& j, double bearing_length) {
   return p;
 }
 
-// The pin: collar on the bed, shaft, head; a genus-0 profile from pole to pole, inscribed.
-core::TriangleMesh pin_of(const Vec3& at, const JointProfile& p, int n) {
-  return lathe_mesh(at, Vec3::UnitZ(),
-                    {{0, 0}, {p.lip, 0}, {p.lip, kFoot}, {p.r, p.cone_top}, {p.r, p.head_bottom},
-                     {p.lip, p.head_rim}, {p.lip, p.top}, {0, p.top}},
-                    n);
+// The pin: collar on the bed, shaft, head; a genus-0 profile from pole to pole.
+geom::RevolvedProfile pin_of(const Vec3& at, const JointProfile& p) {
+  return {at, Vec3::UnitZ(),
+          {{0, 0}, {p.lip, 0}, {p.lip, kFoot}, {p.r, p.cone_top}, {p.r, p.head_bottom}, {p.lip, p.head_rim},
+           {p.lip, p.top}, {0, p.top}}};
 }
 
-// The ring: its inner surfaces circumscribe their circles (vertex radius / cos(π/n)), so that
-// against the inscribed pin every gap is at least its nominal value at every angle.
-core::TriangleMesh ring_of(const Vec3& at, const JointProfile& p, int n) {
-  const double k = 1.0 / std::cos(M_PI / n);
+// The ring: its inner surfaces are bores (a mesh circumscribes them), so that against the
+// inscribed pin every gap is at least its nominal value at every angle.
+geom::RevolvedProfile ring_of(const Vec3& at, const JointProfile& p) {
   const double bottom_inner = p.lip + p.s, top_inner = p.lip + p.s;
-  return lathe_mesh(at, Vec3::UnitZ(),
-                    {{k * bottom_inner, 0}, {p.outer, 0}, {p.outer, p.head_rim}, {k * top_inner, p.head_rim},
-                     {k * p.hole, p.bearing_top}, {k * p.hole, p.bearing_bottom}, {k * bottom_inner, kFoot}},
-                    n);
+  return {at, Vec3::UnitZ(),
+          {{bottom_inner, 0, true}, {p.outer, 0}, {p.outer, p.head_rim}, {top_inner, p.head_rim, true},
+           {p.hole, p.bearing_top, true}, {p.hole, p.bearing_bottom, true}, {bottom_inner, kFoot, true}}};
 }
 
-// count dots on the ring's top, on a circle between its countersink and its outer edge.
-std::vector<core::TriangleMesh> marks_of(const Vec3& at, const JointProfile& p, int count, double chordal_error) {
+// A turned profile as a mesh of n segments: vertex radii, a bore's circumscribing its circle
+// (radius / cos(π/n)).
+core::TriangleMesh lathed(const geom::RevolvedProfile& p, int n) {
+  const double k = 1.0 / std::cos(M_PI / n);
+  std::vector<std::array<double, 2>> rz;
+  for (const geom::ProfilePoint& q : p.points) rz.push_back({q.bore ? k * q.r : q.r, q.z});
+  return lathe_mesh(p.origin, p.axis, rz, n);
+}
+
+// count dots on the ring's top, on a circle between its countersink and its outer edge: rods
+// sunk 0.4 mm into it.
+std::vector<geom::RoundRod> marks_of(const Vec3& at, const JointProfile& p, int count) {
   const double rm = p.outer - kDotRadius - kDotInset;
   const double step = (2 * kDotRadius + 0.8) / rm;  // 0.8 mm between dots
-  const int n = circle_segments(kDotRadius, chordal_error, 8);
-  std::vector<core::TriangleMesh> dots;
+  std::vector<geom::RoundRod> dots;
   for (int d = 0; d < count; ++d) {
     const double phi = -0.5 * M_PI + (d - 0.5 * (count - 1)) * step;  // centred on −Y, the coupon's front
     const Vec3 c = at + Vec3(rm * std::cos(phi), rm * std::sin(phi), 0);
-    dots.push_back(rod_mesh(c + Vec3(0, 0, p.head_rim - 0.4), c + Vec3(0, 0, p.head_rim + kDotHeight), kDotRadius, n,
-                            kDotPhase));
+    dots.push_back({c + Vec3(0, 0, p.head_rim - 0.4), c + Vec3(0, 0, p.head_rim + kDotHeight), kDotRadius});
   }
   return dots;
+}
+
+// The ring and its dots as one mesh: each circle within chordal_error (n segments the ring's).
+core::TriangleMesh ring_mesh(const geom::ExactSolid& ring, int n, double chordal_error) {
+  std::vector<core::TriangleMesh> parts{lathed(ring.lathes.front(), n)};
+  const int dot_n = circle_segments(kDotRadius, chordal_error, 8);
+  for (const geom::RoundRod& d : ring.rods) parts.push_back(rod_mesh(d.from, d.to, d.radius, dot_n, kDotPhase));
+  return mesh_union(parts);
 }
 
 }  // namespace
@@ -129,9 +143,11 @@ ClearanceCoupon clearance_coupon(const ClearanceCouponOptions& o) {
     if (!((p.lip + p.s) / std::cos(M_PI / n) + 0.2 <= outer - 2 * kDotRadius - kDotInset))
       throw core::InputError(o.axial_gap > 0 ? "axial_gap" : core::element("clearances", k),
                              "leaves the ring's top too narrow for its marks");
-    std::vector<core::TriangleMesh> ring = marks_of(j.axis_point, p, j.marks, o.chordal_error);
-    ring.insert(ring.begin(), ring_of(j.axis_point, p, n));
-    coupon.mesh = append_mesh(append_mesh(std::move(coupon.mesh), pin_of(j.axis_point, p, n)), mesh_union(ring));
+    j.pin.lathes = {pin_of(j.axis_point, p)};
+    j.ring.lathes = {ring_of(j.axis_point, p)};
+    j.ring.rods = marks_of(j.axis_point, p, j.marks);
+    coupon.mesh = append_mesh(append_mesh(std::move(coupon.mesh), lathed(j.pin.lathes.front(), n)),
+                              ring_mesh(j.ring, n, o.chordal_error));
     coupon.joints.push_back(j);
   }
   return coupon;

@@ -1,6 +1,6 @@
 #pragma once
-// The default sample's links and assembly in STL and STEP, run once for the suite (twice, for the
-// same-bytes check), and OCCT's reading of a STEP file.
+// The default sample's solids that STEP writes in STL and STEP, run once for the suite (twice, for
+// the same-bytes check), and OCCT's reading of a STEP file.
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -19,7 +19,7 @@ namespace screwmesh::test {
 inline std::string step_spec() {
   std::ifstream in(std::string(SCREWMESH_SOURCE_DIR) + "/samples/default.json");
   nlohmann::json j = nlohmann::json::parse(in);
-  j["solids"] = {"links", "assembly"};
+  j["solids"] = {"links", "assembly", "tetrahedron", "clearance-coupon", "print"};
   j["formats"] = {"stl", "step"};
   j["figures"] = nlohmann::json::array();
   // At the default 0.05 mm the bars' inscribed polygons (13 sides) hold 3 % less than the circle:

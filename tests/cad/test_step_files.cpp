@@ -39,7 +39,18 @@ class StepFiles : public ::testing::Test {
     delete first;
     delete second;
   }
-  static std::vector<std::string> step_parts() { return {"link-1", "link-2", "link-3", "link-4", "assembly"}; }
+  // The parts with a STEP file: the print's only when it is written (its printability analysis
+  // refuses it on every sample today; issue 25).
+  static std::vector<std::string> step_parts() {
+    std::vector<std::string> parts{"link-1", "link-2", "link-3", "link-4", "assembly", "tetrahedron", "clearance-coupon"};
+    if (fs::exists(*first / "print.stl")) parts.push_back("print");
+    return parts;
+  }
+  // How many solids a part's file holds: the assembly's and the print's four links, the coupon's
+  // pin and ring of each of its five joints.
+  static int solids_of(const std::string& part) {
+    return part == "assembly" || part == "print" ? 4 : part == "clearance-coupon" ? 10 : 1;
+  }
   static fs::path* first;
   static fs::path* second;
   static int codes[2];
@@ -84,17 +95,30 @@ TEST_F(StepFiles, EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones) {
     EXPECT_TRUE(BRepCheck_Analyzer(s).IsValid()) << part;
     int solids = 0;
     for (TopExp_Explorer x(s, TopAbs_SOLID); x.More(); x.Next()) ++solids;
-    EXPECT_EQ(solids, part == "assembly" ? 4 : 1) << part;
+    EXPECT_EQ(solids, solids_of(part)) << part;
     for (TopExp_Explorer x(s, TopAbs_SHELL); x.More(); x.Next())
       EXPECT_EQ(BRepCheck_Shell(TopoDS::Shell(x.Current())).Closed(), BRepCheck_NoError) << part;
     const FaceKinds k = face_kinds(s);
-    const int links = part == "assembly" ? 4 : 1;
     EXPECT_EQ(k.other, 0) << part << ": a face neither plane, cylinder nor cone (a triangulation or a spline)";
-    // Each link's cylinders: at least one rod, the boss, the pin, the head and the ring inside
-    // and out; its planes only the flat ends and shoulders (18 for a cranked link), where its
-    // mesh has a plane a facet (over 1000).
-    EXPECT_GE(k.cylinder, 6 * links) << part;
-    EXPECT_LE(k.plane, 24 * links) << part;
+    if (part == "tetrahedron") {  // four planes, as its mesh
+      EXPECT_EQ(k.plane, 4);
+      EXPECT_EQ(k.cylinder + k.cone, 0);
+    } else if (part == "clearance-coupon") {
+      // Per joint: the pin's collar, shaft and head rim and the ring's outside, bore and foot are
+      // cylinders, the 47° collar, head and two countersinks cones; each of the 15 dots a
+      // cylinder. Planes only the bed's faces, the tops and the dots' tops (2 + 2 a joint, one a
+      // dot), where the mesh has a facet a chord.
+      EXPECT_EQ(k.cone, 4 * 5);
+      EXPECT_GE(k.cylinder, 6 * 5 + 15);
+      EXPECT_LE(k.plane, 4 * 5 + 15);
+    } else {
+      // Each link's cylinders: at least one rod, the boss, the pin, the head and the ring inside
+      // and out; its planes only the flat ends and shoulders (18 for a cranked link), where its
+      // mesh has a plane a facet (over 1000).
+      const int links = solids_of(part);
+      EXPECT_GE(k.cylinder, 6 * links) << part;
+      EXPECT_LE(k.plane, 24 * links) << part;
+    }
   }
 }
 
@@ -104,9 +128,10 @@ TEST_F(StepFiles, EachSolidHasTheVolumeAndSizeOfItsMesh) {
     const TopoDS_Shape s = read_step(*first / (part + ".step"));
     const core::TriangleMesh m = export_::import_mesh(*first / (part + ".stl"));
     const double mesh_volume = mesh::check_mesh(m).volume, exact = volume(s);
-    // The mesh's pins and bosses are inscribed polygons, its holes circumscribed: a little under.
+    // The mesh's pins and bosses are inscribed polygons, its holes circumscribed: a little under
+    // (the tetrahedron's mesh is its exact solid, but for the STL's single-precision floats).
     EXPECT_NEAR(exact, mesh_volume, 0.005 * exact) << part;
-    EXPECT_GT(exact, mesh_volume) << part;
+    EXPECT_GT(exact, mesh_volume - 1e-6 * exact) << part;
     Bnd_Box box;
     BRepBndLib::AddOptimal(s, box, false, false);
     double lo[3], hi[3];
@@ -139,6 +164,17 @@ TEST_F(StepFiles, TheSameSpecWritesTheSameBytes) {
     EXPECT_TRUE(a == b) << part;
     EXPECT_NE(a.find("'2000-01-01T00:00:00'"), std::string::npos) << part;  // the fixed time stamp
   }
+}
+
+// The print follows its printability analysis: refused, neither print.stl nor print.step, and
+// the refusal in report.json.
+TEST_F(StepFiles, ThePrintHasAStepFileExactlyWhenItIsWritten) {
+  ASSERT_EQ(codes[0], 0);
+  EXPECT_EQ(fs::exists(*first / "print.step"), fs::exists(*first / "print.stl"));
+  const nlohmann::json report = nlohmann::json::parse(slurp_file(*first / "report.json"));
+  ASSERT_TRUE(report.contains("print"));
+  const std::string refusal = report["print"].value("refusal", "");
+  EXPECT_EQ(refusal.empty(), fs::exists(*first / "print.step")) << refusal;
 }
 
 TEST(StepRefusal, ASolidWithoutAnExactBRepIsRefusedNamingIt) {

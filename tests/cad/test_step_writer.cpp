@@ -92,5 +92,27 @@ TEST(StepWriter, TwoRodsFuseIntoOneSolidAndTheSameSolidsWriteTheSameBytes) {
   EXPECT_TRUE(a.bytes == b.bytes);
 }
 
+TEST(StepWriter, APolyhedronIsItsPlanarFacesAndItsExactVolumeWhicheverWayItsFacesTurn) {
+  // The tetrahedron (0,0,0), (3,0,0), (0,4,0), (0,0,5): volume 3·4·5 / 6 = 10, centroid (3/4, 1, 5/4).
+  geom::PlanarPolyhedron tet{{{0, 0, 0}, {3, 0, 0}, {0, 4, 0}, {0, 0, 5}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
+  for (const bool inward : {false, true}) {
+    if (inward)
+      for (auto& f : tet.faces) std::swap(f[1], f[2]);
+    cad::StepSolid s{"tetrahedron", {}};
+    s.solid.polyhedra.push_back(tet);
+    const Written w = write_and_read({s}, "tetrahedron");
+    ASSERT_FALSE(w.shape.IsNull());
+    EXPECT_TRUE(BRepCheck_Analyzer(w.shape).IsValid());
+    int planes = 0, others = 0;
+    for (TopExp_Explorer x(w.shape, TopAbs_FACE); x.More(); x.Next())
+      (BRepAdaptor_Surface(TopoDS::Face(x.Current())).GetType() == GeomAbs_Plane ? planes : others)++;
+    EXPECT_EQ(planes, 4);
+    EXPECT_EQ(others, 0);
+    const GProp_GProps p = props(w.shape);
+    EXPECT_NEAR(p.Mass(), 10.0, 1e-9) << inward;
+    EXPECT_NEAR(p.CentreOfMass().Y(), 1.0, 1e-9) << inward;
+  }
+}
+
 }  // namespace
 }  // namespace screwmesh::test

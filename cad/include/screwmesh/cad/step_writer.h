@@ -27,7 +27,7 @@ struct CadError : std::runtime_error {
 };
 
 // Writes the solids to `path` as one STEP file whose product is named `product`: each solid the
-// fusion of its rods and turned profiles, one named solid per entry, in millimetres. The header's
+// fusion of its rods, turned profiles and polyhedra, one named solid per entry, in millimetres. The header's
 // time stamp and names are fixed, so that the same solids write the same bytes. Staged in `out`
 // (nothing appears until out.commit()). Any thread: OCCT's writer settings are global, so one
 // file is written at a time. Throws CadError.

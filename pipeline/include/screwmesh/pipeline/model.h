@@ -83,6 +83,7 @@ struct Report {
 // The keys run one a degree over a full turn, or over the widest collision-free range.
 struct LinkageMotion {
   std::array<core::Part, 4> links;
+  std::array<geom::ExactSolid, 4> exact;                   // the links' exact solids (geom::link_solid), same frame
   std::vector<double> theta_deg;                           // input angle of each key, from the build pose
   std::vector<std::array<geom::RigidTransform, 4>> poses;  // per key, link i's motion
   bool full_turn = false;                                  // the keys close a full turn

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "screwmesh/core/triangle_mesh.h"
+#include "screwmesh/geom/exact_solid.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {
@@ -27,6 +28,9 @@ struct CouponJoint {
   double outer_radius = 0;  // of the ring
   double bearing_bottom = 0, bearing_top = 0;  // z range of the cylindrical hole
   int marks = 0;            // raised dots on the ring's top: joint k (from 0) has k + 1
+  // The two shells as exact solids (mm), which the mesh tessellates (format step): the pin a
+  // turned profile, the ring a turned profile whose inner points are bores, with its dots as rods.
+  geom::ExactSolid pin, ring;
 };
 
 struct ClearanceCoupon {

@@ -81,11 +81,8 @@ std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem:
   if (f == MeshFormat::step) throw ExportError(path.string() + ": STEP is written from exact solids (cad::write_step), not from a mesh");
   // Binary STL judges each triangle as it writes it: one pass over the mesh, not two.
   if (f == MeshFormat::stl_binary) return write_stl_binary(parts, out.temporary_for(path), path);
-  // An STL solid is named after its one part, else after the file (an assembly): admesh 0.98
-  // (Debian 12) refuses an ASCII STL of several solids as "syntactically very wrong".
-  if (f == MeshFormat::stl_ascii)
-    return write_stl_ascii(parts, parts.size() == 1 ? parts[0].name : path.stem().string(), out.temporary_for(path),
-                           path);
+  // One STL solid a part, named after it.
+  if (f == MeshFormat::stl_ascii) return write_stl_ascii(parts, out.temporary_for(path), path);
   std::vector<core::Part> copies;
   const std::span<const core::Part> ready = prepared(parts, copies);
   switch (f) {

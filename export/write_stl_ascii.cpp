@@ -48,19 +48,21 @@ void put_facets(const StoredBatch& b, std::string& out) {
 
 }  // namespace
 
-std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::string& name,
-                            const std::filesystem::path& file, const std::filesystem::path& shown) {
+std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::filesystem::path& file,
+                            const std::filesystem::path& shown) {
   std::unique_ptr<std::FILE, decltype(&std::fclose)> out(std::fopen(file.c_str(), "wb"), &std::fclose);
   if (!out) throw ExportError(shown.string() + ": " + std::strerror(errno));
-  const std::string solid = solid_name(name);
-  std::string text = "solid " + solid + "\n";
+  std::string text;
   const auto flush = [&] {
     if (std::fwrite(text.data(), 1, text.size(), out.get()) != text.size())
       throw ExportError(shown.string() + ": " + std::strerror(errno));
     text.clear();
   };
   std::size_t facets = 0;
+  // One solid a part, named after it: Blender and MeshLab then import an assembly's parts apart.
   for (const core::Part& part : parts) {
+    const std::string solid = solid_name(part.name);
+    text += "solid " + solid + "\n";
     const std::size_t before = facets;
     for_each_stored_batch(StoredMesh(part.mesh, part.name), [&](const StoredBatch& batch) {
       put_facets(batch, text);
@@ -68,8 +70,8 @@ std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::string
       if (text.size() > (1u << 20)) flush();
     });
     if (facets == before) throw ExportError("part '" + part.name + "': no triangle to write");
+    text += "endsolid " + solid + "\n";
   }
-  text += "endsolid " + solid + "\n";
   flush();
   if (std::fclose(out.release()) != 0) throw ExportError(shown.string() + ": " + std::strerror(errno));
   return facets;

@@ -48,6 +48,11 @@ endif()
 add_test(NAME slice_print COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slice_print.sh $<TARGET_FILE:screwmesh>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(slice_print PROPERTIES SKIP_RETURN_CODE 77 LABELS slicer TIMEOUT 600)
+# An ASCII STL of several solids (one a part) through PrusaSlicer (issue 27); fails, never skips,
+# without it, as step_slicer.
+add_test(NAME stl_ascii_slicer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/stl_ascii_slicer.sh
+         $<TARGET_FILE:screwmesh> ${PROJECT_SOURCE_DIR})
+set_tests_properties(stl_ascii_slicer PROPERTIES LABELS slicer TIMEOUT 600)
 # Sweeps sharded on GNU parallel, a Slurm job array and Dask, merged to one run's bytes (issue 32).
 add_subdirectory(sweep)
 # Solid mjcf in MuJoCo itself (issue 30, tests/mujoco): libmujoco-dev's own CMake config names

@@ -1,11 +1,18 @@
 #pragma once
 // admesh, an outside STL checker (apt admesh), run on a file: `admesh -e -d -v` checks exact edge
-// matching, facet orientation and normal values without repairing anything.
+// matching, facet orientation and normal values without repairing anything. admesh 0.98 (Debian
+// 12's) checks one solid a file: an ASCII STL of several solids (one a part, issue 27) it refuses as
+// "syntactically very wrong", so such a file is split into one file a solid first (stl_solids).
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -35,6 +42,34 @@ inline void expect_nothing_fixed(const std::map<std::string, double>& r) {
   for (const char* fix : {"Total disconnected facets", "Degenerate facets", "Edges fixed", "Facets removed",
                           "Facets added", "Facets reversed", "Backwards edges", "Normals fixed"})
     EXPECT_EQ(r.at(fix), 0) << fix;
+}
+
+// The solids of an STL file by name, in file order, each as a file admesh can read: an ASCII STL's
+// `solid NAME` … `endsolid NAME` blocks copied to files of their own in `dir` (created); a binary
+// STL is one solid, the file itself, named after its stem. A block left open fails the test.
+inline std::vector<std::pair<std::string, std::filesystem::path>> stl_solids(const std::filesystem::path& file,
+                                                                             const std::filesystem::path& dir) {
+  std::ifstream in(file, std::ios::binary);
+  std::string first(5, '\0');
+  in.read(first.data(), 5);
+  // A binary header may start with "solid" too: ASCII STL's facets say "facet normal".
+  std::string rest{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (first != "solid" || rest.find("facet normal") == std::string::npos) return {{file.stem().string(), file}};
+  std::istringstream text(first + rest);
+  std::filesystem::create_directories(dir);
+  std::vector<std::pair<std::string, std::filesystem::path>> solids;
+  std::ofstream out;
+  for (std::string line; std::getline(text, line);) {
+    if (line.starts_with("solid ")) {
+      EXPECT_FALSE(out.is_open()) << file << ": solid " << solids.back().first << " not closed before the next";
+      solids.emplace_back(line.substr(6), dir / (std::to_string(solids.size() + 1) + ".stl"));
+      out = std::ofstream(solids.back().second, std::ios::binary);
+    }
+    if (out.is_open()) out << line << '\n';
+    if (line.starts_with("endsolid")) out.close();
+  }
+  EXPECT_FALSE(out.is_open()) << file << ": the last solid is not closed";
+  return solids;
 }
 
 }  // namespace screwmesh::test

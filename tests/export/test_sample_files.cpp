@@ -46,10 +46,11 @@ TEST_P(SampleFiles, AdmeshAndTheValidatorFindNothingAndASecondRunWritesTheSameBy
 
   const auto stls = files_with(a, ".stl");
   ASSERT_TRUE(admesh_installed()) << "admesh is not installed (scripts/setup installs it)";
-  for (const fs::path& stl : stls) {
-    SCOPED_TRACE(stl.filename().string());
-    expect_nothing_fixed(admesh_report(stl));
-  }
+  for (const fs::path& stl : stls)
+    for (const auto& [name, solid] : stl_solids(stl, dir / "solids" / stl.stem())) {
+      SCOPED_TRACE(stl.filename().string() + ": solid " + name);
+      expect_nothing_fixed(admesh_report(solid));
+    }
   if (const auto glbs = files_with(a, ".glb"); !glbs.empty()) expect_gltf_valid(glbs);
 
   std::size_t compared = 0;

@@ -1,8 +1,9 @@
 // The STL files as admesh, an outside STL checker, sees them (docs/dependencies.md: facet normals averaged
 // from vertex normals make admesh "fix" every facet; degenerate facets make an invalid STL).
 // `admesh -e -d -v` checks exact edge matching, facet orientation and normal values; every count
-// of something it had to fix must be 0. Fails when admesh is not installed (scripts/setup installs
-// it, apt admesh), as test_sample_files.cpp does.
+// of something it had to fix must be 0. admesh checks one solid a file: an ASCII STL's solids (one
+// a part) are split into files of their own first (stl_solids). Fails when admesh is not installed
+// (scripts/setup installs it, apt admesh), as test_sample_files.cpp does.
 #include <map>
 
 #include <gtest/gtest.h>
@@ -32,14 +33,26 @@ TEST_P(StlAdmesh, AssemblyAndPartsNeedNoFixing) {
   const auto path = dir / "assembly.stl";
   export_::write_mesh(parts, path, GetParam());
   ASSERT_TRUE(admesh_installed()) << "admesh is not installed (scripts/setup installs it)";
-  const auto report = admesh_report(path);
-  std::size_t facets = 0;
-  double volume = 0;
-  for (const auto& p : parts) {
-    facets += p.mesh.triangle_count();
-    volume += signed_volume(p.mesh);
+  const auto solids = stl_solids(path, dir / "solids");
+  if (GetParam() == export_::MeshFormat::stl_binary) {
+    // Binary STL has no solids: the parts are one facet list, which admesh finds to be 3 parts.
+    ASSERT_EQ(solids.size(), 1u);
+    std::size_t facets = 0;
+    double volume = 0;
+    for (const auto& p : parts) {
+      facets += p.mesh.triangle_count();
+      volume += signed_volume(p.mesh);
+    }
+    expect_clean(admesh_report(solids[0].second), facets, int(parts.size()), volume);
+  } else {
+    // One solid a part, named after it, each a closed piece holding that part's facets.
+    ASSERT_EQ(solids.size(), parts.size());
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      SCOPED_TRACE("solid " + solids[i].first);
+      EXPECT_EQ(solids[i].first, parts[i].name);
+      expect_clean(admesh_report(solids[i].second), parts[i].mesh.triangle_count(), 1, signed_volume(parts[i].mesh));
+    }
   }
-  expect_clean(report, facets, int(parts.size()), volume);
   for (const auto& p : parts) {
     SCOPED_TRACE(p.name);
     const auto one = dir / (p.name + ".stl");

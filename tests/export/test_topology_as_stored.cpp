@@ -164,15 +164,36 @@ TEST_F(WhatUsersSee, PlyCarriesThePartColourPerVertex) {
     for (int k = 0; k < 3; ++k) ASSERT_NEAR(mesh.mColors[0][v][k], parts[2].color[k], 0.5 / 255 + 1e-6);
 }
 
-TEST_F(WhatUsersSee, AsciiStlNamesItsSolidAfterThePartOrTheAssembly) {
+// One solid a part, named after it (issue 27: the assembly was one solid named after the file).
+TEST_F(WhatUsersSee, AsciiStlWritesOneSolidAPartNamedAfterIt) {
   const auto parts = three_parts();
   export_::write_mesh(std::span(&parts[1], 1), dir / "one.stl", MeshFormat::stl_ascii);
   export_::write_mesh(parts, dir / "assembly.stl", MeshFormat::stl_ascii);
   const std::string one = slurp(dir / "one.stl"), all = slurp(dir / "assembly.stl");
   EXPECT_TRUE(one.starts_with("solid icosphere\n"));
   EXPECT_TRUE(one.ends_with("endsolid icosphere\n"));
-  EXPECT_TRUE(all.starts_with("solid assembly\n"));
-  EXPECT_TRUE(all.ends_with("endsolid assembly\n"));
+  // The solids in order, each closed before the next opens, holding its part's facets.
+  std::size_t at = 0;
+  for (const core::Part& p : parts) {
+    const std::size_t open = all.find("solid " + p.name + "\n", at), close = all.find("endsolid " + p.name + "\n", at);
+    ASSERT_EQ(open, at) << p.name;
+    ASSERT_NE(close, std::string::npos) << p.name;
+    const std::string body = all.substr(open, close - open);
+    std::size_t facets = 0;
+    for (std::size_t f = body.find("facet normal"); f != std::string::npos; f = body.find("facet normal", f + 1)) ++facets;
+    EXPECT_EQ(facets, p.mesh.triangles.size()) << p.name;
+    at = close + std::string("endsolid " + p.name + "\n").size();
+  }
+  EXPECT_EQ(at, all.size());
+  EXPECT_EQ(all.find("assembly"), std::string::npos);
+  // Read back, the solids are the parts' triangles together.
+  std::size_t total = 0;
+  for (const core::Part& p : parts) total += p.mesh.triangles.size();
+  EXPECT_EQ(export_::import_parts(dir / "assembly.stl").at(0).mesh.triangles.size(), total);
+  // assimp, as other readers, takes every solid: a mesh each, with its part's facets.
+  const auto meshes = assimp_meshes_as_stored(dir / "assembly.stl");
+  ASSERT_EQ(meshes.size(), parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) EXPECT_EQ(meshes[i].triangles.size(), parts[i].mesh.triangles.size()) << parts[i].name;
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::filesy
     text.clear();
   };
   std::size_t facets = 0;
-  // One solid a part, named after it: Blender and MeshLab then import an assembly's parts apart.
+  // One solid a part, named after it: readers that keep solids apart (assimp, PrusaSlicer) see the parts.
   for (const core::Part& part : parts) {
     const std::string solid = solid_name(part.name);
     text += "solid " + solid + "\n";

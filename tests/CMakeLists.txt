@@ -53,6 +53,11 @@ set_tests_properties(slice_print PROPERTIES SKIP_RETURN_CODE 77 LABELS slicer TI
 add_test(NAME stl_ascii_slicer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/stl_ascii_slicer.sh
          $<TARGET_FILE:screwmesh> ${PROJECT_SOURCE_DIR})
 set_tests_properties(stl_ascii_slicer PROPERTIES LABELS slicer TIMEOUT 600)
+# docs/file_formats.md's Blender words in Blender 3.4 itself (issue 27); skipped without Blender,
+# which scripts/setup does not install.
+add_test(NAME blender_import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/blender_import.sh
+         $<TARGET_FILE:screwmesh> ${PROJECT_SOURCE_DIR})
+set_tests_properties(blender_import PROPERTIES SKIP_RETURN_CODE 77 LABELS blender TIMEOUT 600)
 # Sweeps sharded on GNU parallel, a Slurm job array and Dask, merged to one run's bytes (issue 32).
 add_subdirectory(sweep)
 # Solid mjcf in MuJoCo itself (issue 30, tests/mujoco): libmujoco-dev's own CMake config names

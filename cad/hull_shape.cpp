@@ -93,15 +93,21 @@ class HullBuilder {
     e2_ = u_.cross(e1_);
     len_ = (b_ - a_).norm();
     double scale = std::max(len_, r_);
-    for (const Vec3& p : h.points) {
-      const Vec3 q = p - a_;
-      const double z = q.dot(u_), rho = (q - z * u_).norm();
-      if (rho <= r_ && z >= 0 && z <= len_) continue;  // inside the rod
-      if (std::none_of(pts_.begin(), pts_.end(), [&](const Vec3& o) { return (o - p).norm() < 1e-9; })) pts_.push_back(p);
-      scale = std::max(scale, q.norm());
-    }
+    for (const Vec3& p : h.points) scale = std::max(scale, (p - a_).norm());
     eps_ = 1e-9 * scale;
     touch_ = 1e-7 * scale;
+    for (const Vec3& p : h.points) {
+      const Vec3 q = p - a_;
+      double z = q.dot(u_);
+      const double rho = (q - z * u_).norm();
+      if (rho <= r_ && z >= 0 && z <= len_) continue;  // inside the rod
+      // A keel's point meant in an end's plane (its offset square to the axis) lies off it by the
+      // rounding of the axes' common normal (7e-8 mm seen): put it there.
+      for (const double end : {0.0, len_})
+        if (std::abs(z - end) < 1e-6 * scale) z = end;
+      const Vec3 x = a_ + z * u_ + (q - q.dot(u_) * u_);
+      if (std::none_of(pts_.begin(), pts_.end(), [&](const Vec3& o) { return (o - x).norm() < touch_; })) pts_.push_back(x);
+    }
   }
 
   TopoDS_Shape build() {
@@ -131,7 +137,7 @@ class HullBuilder {
   Vec3 on(int end, double phi) const { return centre(end) + r_ * radial(phi); }
   // The end circle's farthest reach along n, less d.
   double circle_excess(int end, const Plane& p) const {
-    return p.n.dot(centre(end)) + r_ * std::sqrt(std::max(0.0, 1.0 - std::pow(p.n.dot(u_), 2))) - p.d;
+    return p.n.dot(centre(end)) + r_ * (p.n - p.n.dot(u_) * u_).norm() - p.d;  // no √(1 − (n·u)²): it rounds to 1e-8
   }
   // How far the features (but point `skip` and end circle `skip_end`) reach beyond the plane.
   double excess(const Plane& p, int skip = -1, int skip_end = -1) const {

@@ -9,6 +9,7 @@
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/figures/figure_palette.h"
 #include "screwmesh/geom/keel.h"
+#include "screwmesh/geom/kit_link_solid.h"
 #include "screwmesh/geom/link_design_search.h"
 #include "screwmesh/mesh/kit_link_parts.h"
 #include "screwmesh/mesh/print_analysis.h"
@@ -51,14 +52,14 @@ Stand stand_of(const geom::LinkLayout& l, int i) {
   return {low->kind == geom::LinkPieceKind::boss ? 0 : 1, contact >= kLeastContact ? depth : 0.0};
 }
 
-// Link i's mesh turned to print: down to −Z, its boss' axis along +X.
-core::TriangleMesh turned_to_print(const core::TriangleMesh& m, const geom::LinkLayout& l, int i) {
+// Link i turned to print: down to −Z, its boss' axis along +X.
+geom::RigidTransform print_turn(const geom::LinkLayout& l, int i) {
   const geom::Vec3 z = -l.design.down[i], x = l.axes[i].direction;
   geom::Mat3 rows;
   rows.row(0) = x.transpose();
   rows.row(1) = z.cross(x).transpose();
   rows.row(2) = z.transpose();
-  return mesh::transform_mesh(m, geom::RigidTransform{rows, geom::Vec3::Zero()});
+  return {rows, geom::Vec3::Zero()};
 }
 
 // The hardware of four joints: one screw, nut and three washers a joint.
@@ -123,7 +124,9 @@ KitModel attempt(const geom::BennettLinkage& linkage, const geom::LinkSizes& bol
   const auto links = mesh::kit_link_parts(layout, options.chordal_error_mm);
   std::string why;
   for (int i = 0; i < 4; ++i) {
-    core::Part p{"kit-link-" + std::to_string(i + 1), turned_to_print(links[i], layout, i), kPalette.links[i]};
+    const std::string name = "kit-link-" + std::to_string(i + 1);
+    core::Part p{name, mesh::transform_mesh(links[i], print_turn(layout, i)), kPalette.links[i]};
+    m.exact.push_back({name, geom::kit_link_solid(layout, i), print_turn(layout, i)});
     r.parts.push_back(mesh::analyze_print(p.mesh));
     if (r.parts.back().verdict != mesh::PrintVerdict::free)
       why += (why.empty() ? "" : ", ") + p.name + " (" + std::string(mesh::verdict_name(r.parts.back().verdict)) + ")";
@@ -132,6 +135,7 @@ KitModel attempt(const geom::BennettLinkage& linkage, const geom::LinkSizes& bol
   if (!why.empty()) {
     r.refusal = "not every link prints alone without support: " + why;
     m.parts.clear();
+    m.exact.clear();
   }
   return m;
 }

@@ -4,6 +4,7 @@
 // "Printing").
 #include <vector>
 
+#include "screwmesh/cad/step_writer.h"
 #include "screwmesh/core/part.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/link_layout.h"
@@ -13,6 +14,7 @@ namespace screwmesh::pipeline {
 
 struct KitModel {
   std::vector<core::Part> parts;  // kit-link-1 … kit-link-4, each on its print face (not yet on the bed); none when refused
+  std::vector<cad::StepSolid> exact;  // the same links' exact solids (format step), placed as parts
   KitReport report;
 };
 

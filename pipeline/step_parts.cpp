@@ -13,11 +13,11 @@ namespace {
 
 // Why a solid has no exact B-rep, or "" when it has one.
 std::string inexact(const std::string& solid) {
-  for (const char* exact : {"links", "assembly", "print", "tetrahedron", "clearance-coupon", "mjcf"})  // mjcf writes no part file
+  for (const char* exact : {"links", "assembly", "print", "tetrahedron", "clearance-coupon", "kit", "mjcf"})  // mjcf writes no part file
     if (solid == exact) return "";
   if (solid == "cylindroid" || solid == "cylindroid-strings")
     return "its surface (Ramahi-Tokad eq. 38) is no plane, cylinder or cone, and no B-spline of it is made";
-  return "its exact B-rep is not built yet (links, assembly, print, tetrahedron and clearance-coupon have one)";
+  return "its exact B-rep is not built yet (links, assembly, print, tetrahedron, clearance-coupon and kit have one)";
 }
 
 }  // namespace

@@ -265,6 +265,7 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
           KitModel kit = kit_model(l.linkage, sizes, found.design, options);
           m.report.kit = std::move(kit.report);
           m.placed = std::move(kit.parts);
+          for (const cad::StepSolid& s : kit.exact) m.exact[s.name] = {s};
         }
       },
       [&] {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "screwmesh/geom/keel.h"
+#include "screwmesh/geom/kit_link_solid.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/convex_hull.h"
 #include "screwmesh/mesh/mesh_difference.h"
@@ -28,7 +29,7 @@ void circle_points(std::vector<Vec3>& pts, const Vec3& c, const Vec3& u, double 
 }
 
 // Points inside a piece whose hull tessellates it: its end polygons (inscribed), or rings of
-// latitude for a ball, and its ends moved by the keel.
+// latitude for a ball, and its keel's points (geom::keel_points, as the exact solid's).
 std::vector<Vec3> piece_points(const geom::ConvexPart& p, int n, double phase) {
   std::vector<Vec3> pts;
   if (p.a == p.b) {
@@ -44,16 +45,7 @@ std::vector<Vec3> piece_points(const geom::ConvexPart& p, int n, double phase) {
     const Vec3 u = (p.b - p.a).normalized();
     for (const Vec3& c : {p.a, p.b}) circle_points(pts, c, u, p.radius, n, phase);
   }
-  if (p.keeled()) {
-    pts.push_back(p.a + p.keel[0]);
-    pts.push_back(p.b + p.keel[0]);
-    if (p.keel_tip) {  // keel[1] the tip under the midpoint, not a line
-      pts.push_back(p.centre() + p.keel[1]);
-    } else {
-      pts.push_back(p.a + p.keel[1]);
-      pts.push_back(p.b + p.keel[1]);
-    }
-  }
+  for (const Vec3& k : geom::keel_points(p)) pts.push_back(k);
   return pts;
 }
 
@@ -63,15 +55,15 @@ core::TriangleMesh hull_of(std::vector<Vec3> pts) {
   return convex_hull(m);
 }
 
-// The hole through the boss or ring `p`: the clearance circle circumscribed, run on a millimetre
-// past both faces, with a crown leaning kKeelSteepness toward `up` (none where up is zero).
+// The hole through the boss or ring `p` (geom::teardrop_hole): the clearance circle
+// circumscribed, so the crown's too.
 core::TriangleMesh hole(const geom::ConvexPart& p, double radius, const Vec3& up, int n) {
+  const geom::ConvexHullSolid h = geom::teardrop_hole(p, radius / std::cos(M_PI / n), up);
   const Vec3 u = (p.b - p.a).normalized();
-  const double out = radius / std::cos(M_PI / n);
   std::vector<Vec3> pts;
-  for (const Vec3& c : {Vec3(p.a - u), Vec3(p.b + u)}) {
-    circle_points(pts, c, u, out, n, kPhase + 0.5);
-    if (!up.isZero()) pts.push_back(c + (out / std::sin(geom::kKeelSteepness)) * up);
+  for (int end = 0; end < 2; ++end) {
+    circle_points(pts, end == 0 ? h.from : h.to, u, h.radius, n, kPhase + 0.5);
+    if (!h.points.empty()) pts.push_back(h.points[std::size_t(end)]);
   }
   return hull_of(std::move(pts));
 }

@@ -1,16 +1,19 @@
 #pragma once
 // The default sample's solids that STEP writes in STL and STEP, run once for the suite (twice, for
-// the same-bytes check), and OCCT's reading of a STEP file.
+// the same-bytes check), and OCCT's reading of a STEP file (of a run's, or of solids written).
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include <STEPControl_Reader.hxx>
 #include <TopoDS_Shape.hxx>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
+
+#include "screwmesh/cad/step_writer.h"
 
 namespace screwmesh::test {
 
@@ -19,7 +22,7 @@ namespace screwmesh::test {
 inline std::string step_spec() {
   std::ifstream in(std::string(SCREWMESH_SOURCE_DIR) + "/samples/default.json");
   nlohmann::json j = nlohmann::json::parse(in);
-  j["solids"] = {"links", "assembly", "tetrahedron", "clearance-coupon", "print"};
+  j["solids"] = {"links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"};
   j["formats"] = {"stl", "step"};
   j["figures"] = nlohmann::json::array();
   // At the default 0.05 mm the bars' inscribed polygons (13 sides) hold 3 % less than the circle:
@@ -54,6 +57,24 @@ inline TopoDS_Shape read_step(const std::filesystem::path& path) {
   if (reader.ReadFile(path.c_str()) != IFSelect_RetDone) return {};
   reader.TransferRoots();
   return reader.OneShape();
+}
+
+// A STEP file of the solids written to the temporary folder and read back: OCCT's shape of it
+// and its bytes.
+struct Written {
+  TopoDS_Shape shape;
+  std::string bytes;
+};
+inline Written write_and_read(const std::vector<cad::StepSolid>& solids, const std::string& stem) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / (stem + "-" + std::to_string(::getpid()) + ".step");
+  {
+    core::AtomicOutput out;
+    cad::write_step(solids, stem, path, out);
+    out.commit();
+  }
+  Written w{read_step(path), slurp_file(path)};
+  std::filesystem::remove(path);
+  return w;
 }
 
 }  // namespace screwmesh::test

@@ -42,7 +42,9 @@ class StepFiles : public ::testing::Test {
   // The parts with a STEP file: the print's only when it is written (its printability analysis
   // refuses it on every sample today; issue 25).
   static std::vector<std::string> step_parts() {
-    std::vector<std::string> parts{"link-1", "link-2", "link-3", "link-4", "assembly", "tetrahedron", "clearance-coupon"};
+    std::vector<std::string> parts{"link-1",      "link-2",           "link-3",     "link-4",     "assembly",
+                                   "tetrahedron", "clearance-coupon", "kit-link-1", "kit-link-2", "kit-link-3",
+                                   "kit-link-4"};
     if (fs::exists(*first / "print.stl")) parts.push_back("print");
     return parts;
   }
@@ -54,14 +56,28 @@ class StepFiles : public ::testing::Test {
   static fs::path* first;
   static fs::path* second;
   static int codes[2];
+  // The checks, each over every file of the two runs (one test: each test of a suite is a
+  // process of its own under ctest, and each process would run the sample twice again).
+  static void TheRunWritesOneStepFilePerPart();
+  static void EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones();
+  static void EachSolidHasTheVolumeAndSizeOfItsMesh();
+  static void MultiPartFilesHoldOneNamedSolidPerPart();
+  static void TheSameSpecWritesTheSameBytes();
+  static void ThePrintHasAStepFileExactlyWhenItIsWritten();
 };
 fs::path* StepFiles::first = nullptr;
 fs::path* StepFiles::second = nullptr;
 int StepFiles::codes[2] = {-1, -1};
 
 struct FaceKinds {
-  int plane = 0, cylinder = 0, cone = 0, other = 0;
+  int plane = 0, cylinder = 0, cone = 0, sphere = 0, ruled = 0, other = 0;
 };
+
+// A B-spline surface of degree 1 across: ruled, as the oblique cones from a keel's point to an
+// arc of a rod's end (exact: a rational arc joined to a point by lines).
+bool ruled(const BRepAdaptor_Surface& s) {
+  return s.GetType() == GeomAbs_BSplineSurface && (s.UDegree() == 1 || s.VDegree() == 1);
+}
 
 FaceKinds face_kinds(const TopoDS_Shape& s) {
   FaceKinds k;
@@ -70,7 +86,8 @@ FaceKinds face_kinds(const TopoDS_Shape& s) {
       case GeomAbs_Plane: ++k.plane; break;
       case GeomAbs_Cylinder: ++k.cylinder; break;
       case GeomAbs_Cone: ++k.cone; break;
-      default: ++k.other; break;
+      case GeomAbs_Sphere: ++k.sphere; break;
+      default: ruled(BRepAdaptor_Surface(TopoDS::Face(x.Current()))) ? ++k.ruled : ++k.other; break;
     }
   }
   return k;
@@ -82,12 +99,12 @@ double volume(const TopoDS_Shape& s) {
   return p.Mass();
 }
 
-TEST_F(StepFiles, TheRunWritesOneStepFilePerPart) {
+void StepFiles::TheRunWritesOneStepFilePerPart() {
   ASSERT_EQ(codes[0], 0);
   for (const std::string& part : step_parts()) EXPECT_TRUE(fs::is_regular_file(*first / (part + ".step"))) << part;
 }
 
-TEST_F(StepFiles, EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones) {
+void StepFiles::EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones() {
   ASSERT_EQ(codes[0], 0);
   for (const std::string& part : step_parts()) {
     const TopoDS_Shape s = read_step(*first / (part + ".step"));
@@ -99,8 +116,17 @@ TEST_F(StepFiles, EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones) {
     for (TopExp_Explorer x(s, TopAbs_SHELL); x.More(); x.Next())
       EXPECT_EQ(BRepCheck_Shell(TopoDS::Shell(x.Current())).Closed(), BRepCheck_NoError) << part;
     const FaceKinds k = face_kinds(s);
-    EXPECT_EQ(k.other, 0) << part << ": a face neither plane, cylinder nor cone (a triangulation or a spline)";
-    if (part == "tetrahedron") {  // four planes, as its mesh
+    EXPECT_EQ(k.other, 0) << part << ": a face neither plane, cylinder, cone, sphere nor ruled (a triangulation or a spline)";
+    const bool kit = part.rfind("kit-", 0) == 0;
+    if (!kit) EXPECT_EQ(k.ruled + k.sphere, 0) << part << ": only the kit's keels make oblique cones and balls";
+    if (kit) {
+      // The boss and the ring outside and in their holes, and the bar's rods are cylinders (the
+      // mesh has polygons there); the planes are the keels' flanks and flat, the ends and the
+      // holes' crowns, where the mesh has planes too; the keels' oblique cones ruled.
+      EXPECT_GE(k.cylinder, 6) << part;
+      EXPECT_LE(k.plane, 40) << part;
+      EXPECT_GT(k.ruled, 0) << part;
+    } else if (part == "tetrahedron") {  // four planes, as its mesh
       EXPECT_EQ(k.plane, 4);
       EXPECT_EQ(k.cylinder + k.cone, 0);
     } else if (part == "clearance-coupon") {
@@ -122,7 +148,7 @@ TEST_F(StepFiles, EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones) {
   }
 }
 
-TEST_F(StepFiles, EachSolidHasTheVolumeAndSizeOfItsMesh) {
+void StepFiles::EachSolidHasTheVolumeAndSizeOfItsMesh() {
   ASSERT_EQ(codes[0], 0);
   for (const std::string& part : step_parts()) {
     const TopoDS_Shape s = read_step(*first / (part + ".step"));
@@ -145,7 +171,7 @@ TEST_F(StepFiles, EachSolidHasTheVolumeAndSizeOfItsMesh) {
   }
 }
 
-TEST_F(StepFiles, MultiPartFilesHoldOneNamedSolidPerPart) {
+void StepFiles::MultiPartFilesHoldOneNamedSolidPerPart() {
   ASSERT_EQ(codes[0], 0);
   const std::string assembly = slurp_file(*first / "assembly.step");
   for (int i = 1; i <= 4; ++i)
@@ -155,7 +181,7 @@ TEST_F(StepFiles, MultiPartFilesHoldOneNamedSolidPerPart) {
   EXPECT_NE(assembly.find("SI_UNIT(.MILLI.,.METRE.)"), std::string::npos);
 }
 
-TEST_F(StepFiles, TheSameSpecWritesTheSameBytes) {
+void StepFiles::TheSameSpecWritesTheSameBytes() {
   ASSERT_EQ(codes[0], 0);
   ASSERT_EQ(codes[1], 0);
   for (const std::string& part : step_parts()) {
@@ -168,13 +194,40 @@ TEST_F(StepFiles, TheSameSpecWritesTheSameBytes) {
 
 // The print follows its printability analysis: refused, neither print.stl nor print.step, and
 // the refusal in report.json.
-TEST_F(StepFiles, ThePrintHasAStepFileExactlyWhenItIsWritten) {
+void StepFiles::ThePrintHasAStepFileExactlyWhenItIsWritten() {
   ASSERT_EQ(codes[0], 0);
   EXPECT_EQ(fs::exists(*first / "print.step"), fs::exists(*first / "print.stl"));
   const nlohmann::json report = nlohmann::json::parse(slurp_file(*first / "report.json"));
   ASSERT_TRUE(report.contains("print"));
   const std::string refusal = report["print"].value("refusal", "");
   EXPECT_EQ(refusal.empty(), fs::exists(*first / "print.step")) << refusal;
+}
+
+TEST_F(StepFiles, EveryFileOfTheDefaultSampleIsExactValidAndTheSame) {
+  {
+    SCOPED_TRACE("TheRunWritesOneStepFilePerPart");
+    TheRunWritesOneStepFilePerPart();
+  }
+  {
+    SCOPED_TRACE("EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones");
+    EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones();
+  }
+  {
+    SCOPED_TRACE("EachSolidHasTheVolumeAndSizeOfItsMesh");
+    EachSolidHasTheVolumeAndSizeOfItsMesh();
+  }
+  {
+    SCOPED_TRACE("MultiPartFilesHoldOneNamedSolidPerPart");
+    MultiPartFilesHoldOneNamedSolidPerPart();
+  }
+  {
+    SCOPED_TRACE("TheSameSpecWritesTheSameBytes");
+    TheSameSpecWritesTheSameBytes();
+  }
+  {
+    SCOPED_TRACE("ThePrintHasAStepFileExactlyWhenItIsWritten");
+    ThePrintHasAStepFileExactlyWhenItIsWritten();
+  }
 }
 
 TEST(StepRefusal, ASolidWithoutAnExactBRepIsRefusedNamingIt) {

@@ -16,25 +16,6 @@
 namespace screwmesh::test {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Written {
-  TopoDS_Shape shape;
-  std::string bytes;
-};
-
-Written write_and_read(const std::vector<cad::StepSolid>& solids, const std::string& stem) {
-  const fs::path path = fs::temp_directory_path() / (stem + "-" + std::to_string(::getpid()) + ".step");
-  {
-    core::AtomicOutput out;
-    cad::write_step(solids, stem, path, out);
-    out.commit();
-  }
-  Written w{read_step(path), slurp_file(path)};
-  fs::remove(path);
-  return w;
-}
-
 GProp_GProps props(const TopoDS_Shape& s) {
   GProp_GProps p;
   BRepGProp::VolumeProperties(s, p);

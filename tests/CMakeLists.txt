@@ -85,6 +85,10 @@ if(TARGET screwmesh_cad AND TARGET screwmesh_pipeline)
   add_test(NAME step_slicer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cad/step_slicer.sh $<TARGET_FILE:screwmesh>
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(step_slicer PROPERTIES LABELS slicer TIMEOUT 600)
+  # FreeCAD 0.20 imports each solid (optional: skipped without freecadcmd, not installed by setup).
+  add_test(NAME step_freecad COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cad/step_freecad.sh $<TARGET_FILE:screwmesh>
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(step_freecad PROPERTIES SKIP_RETURN_CODE 77 LABELS freecad TIMEOUT 600)
 endif()
 # The export suite also reads 3MF with lib3mf, the 3MF consortium's library, independently of
 # screwmesh's own reader under test, and edits 3MF packages (their unit) with libzip. It reads

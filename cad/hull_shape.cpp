@@ -215,10 +215,13 @@ class HullBuilder {
   TopoDS_Face plane_face(const Plane& p) const {
     if (std::abs(std::abs(p.n.dot(u_)) - 1) < 1e-12) return end_face(p.n.dot(u_) < 0 ? 0 : 1);
     std::vector<Vec3> v;
+    const auto add = [&](const Vec3& x) {  // once: a point of contact may be a point
+      if (std::none_of(v.begin(), v.end(), [&](const Vec3& o) { return (o - x).norm() < touch_; })) v.push_back(x);
+    };
     for (const Vec3& q : pts_)
-      if (std::abs(p.n.dot(q) - p.d) < touch_) v.push_back(q);
+      if (std::abs(p.n.dot(q) - p.d) < touch_) add(q);
     for (int end = 0; end < 2; ++end)
-      if (std::abs(circle_excess(end, p)) < touch_) v.push_back(centre(end) + r_ * (p.n - p.n.dot(u_) * u_).normalized());
+      if (std::abs(circle_excess(end, p)) < touch_) add(centre(end) + r_ * (p.n - p.n.dot(u_) * u_).normalized());
     const std::vector<Vec3> loop = convex_loop(v, p.n);
     if (loop.size() < 3) fail("a face of the hull has fewer than three corners");
     BRepBuilderAPI_MakePolygon polygon;

@@ -30,7 +30,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
 # Data flows one way: core -> geom (kinematics, then meshing in geom/mesh) -> export, cad (STEP),
-# raytrace -> figures -> pipeline -> cli.
+# raytrace -> figures -> pipeline -> spec (JSON) -> report -> output (the output folder), sweep -> cli
+# (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(geom)
 add_subdirectory(export)
@@ -38,6 +39,10 @@ add_subdirectory(cad)
 add_subdirectory(raytrace)
 add_subdirectory(figures)
 add_subdirectory(pipeline)
+add_subdirectory(spec)
+add_subdirectory(report)
+add_subdirectory(output)
+add_subdirectory(sweep)
 add_subdirectory(cli)
 if(SCREWMESH_BUILD_PYTHON)
   add_subdirectory(python)

@@ -15,7 +15,7 @@ if(TARGET screwmesh_raytrace)
   target_include_directories(screwmesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/raytrace)
 endif()
 # bench_synth_json times the synth subcommand's computation (the Python module's baseline).
-target_link_libraries(screwmesh_bench PRIVATE screwmesh_cli)
+target_link_libraries(screwmesh_bench PRIVATE screwmesh_spec)
 # The benchmarks of the optional modules, once their library exists.
 foreach(module mesh export cad)
   if(TARGET screwmesh_${module})

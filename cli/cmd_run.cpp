@@ -14,11 +14,12 @@
 
 #include <tbb/global_control.h>
 
-#include "batch_folders.h"
-#include "job.h"
-#include "output_folder.h"
 #include "run_progress.h"
 #include "screwmesh/core/input_error.h"
+#include "screwmesh/output/batch_folders.h"
+#include "screwmesh/output/output_folder.h"
+#include "screwmesh/output/run_job.h"
+#include "screwmesh/spec/json_io.h"
 #include "subcommands.h"
 #include "worker_process.h"
 
@@ -29,6 +30,10 @@
 namespace screwmesh::cli {
 
 namespace fs = std::filesystem;
+using output::JobOutcome;
+using output::OutputFolder;
+using spec::dumped;
+using spec::json;
 
 std::string default_spec_path() {
   std::error_code ec;
@@ -101,7 +106,7 @@ void work(const Invocation& inv, const std::vector<std::string>& specs, const st
     if (inv.threads > 0)
       cap.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(inv.threads));
     run_at_most(std::max(1, inv.jobs), specs.size(), [&](std::size_t i) {
-      outcomes[i] = run_job(specs[i], roots[i], [&progress, i](double f) { progress.report(i, f); });
+      outcomes[i] = output::run_job(specs[i], roots[i], [&progress, i](double f) { progress.report(i, f); });
     });
   }
   if (!write_all(fd, dumped(outcomes_json(outcomes), -1))) std::exit(1);
@@ -125,7 +130,7 @@ int run_run(const Invocation& inv) {
   if (specs.empty()) specs.push_back(default_spec_path());
   const bool batch = specs.size() > 1;
   OutputFolder folder(inv.out_dir, batch ? OutputFolder::Layout::batch : OutputFolder::Layout::single);
-  const std::vector<std::string> names = batch ? batch_folders(specs) : std::vector<std::string>{""};
+  const std::vector<std::string> names = batch ? output::batch_folders(specs) : std::vector<std::string>{""};
   std::vector<fs::path> roots;
   for (const std::string& n : names) roots.push_back(n.empty() ? folder.staging() : folder.staging() / n);
   const WorkerEnd end = run_in_worker(held, [&](int fd) { work(inv, specs, roots, fd); });

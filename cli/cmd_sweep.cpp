@@ -12,15 +12,22 @@
 
 #include "screwmesh/core/atomic_output.h"
 #include "screwmesh/core/input_error.h"
+#include "screwmesh/spec/json_io.h"
+#include "screwmesh/sweep/sweep_results.h"
+#include "screwmesh/sweep/sweep_stream.h"
 #include "subcommands.h"
-#include "sweep_results.h"
-#include "sweep_stream.h"
 
 namespace screwmesh::cli {
+
+using spec::nearest_name;
 
 namespace {
 
 using core::InputError;
+using spec::dumped;
+using sweep::SweepCounts;
+using sweep::SweepResume;
+using sweep::SweepRun;
 
 constexpr const char* kUsage =
     "usage:\n"
@@ -105,7 +112,7 @@ int write_random(const SweepArgs& s) {
   core::AtomicOutput output;
   {
     std::ofstream out(output.temporary_for(*s.out), std::ios::binary);
-    for (std::uint64_t i = 0; i < *s.random; ++i) out << random_task_line(*s.seed, i) << '\n';
+    for (std::uint64_t i = 0; i < *s.random; ++i) out << sweep::random_task_line(*s.seed, i) << '\n';
     if (!out.flush()) throw core::OutputError("cannot write " + *s.out);
   }
   output.commit();
@@ -118,7 +125,7 @@ int merge(const SweepArgs& s) {
   core::AtomicOutput output;
   {
     std::ofstream out(output.temporary_for(*s.out), std::ios::binary);
-    merge_sweep_results(s.inputs, out);
+    sweep::merge_sweep_results(s.inputs, out);
     if (!out.flush()) throw core::OutputError("cannot write " + *s.out);
   }
   output.commit();
@@ -130,12 +137,12 @@ int summary(const SweepArgs& s) {
   if (s.out) throw InputError("--out", "summary prints to standard output");
   std::ifstream in(s.inputs[0], std::ios::binary);
   if (!in) throw InputError("RESULTS", "cannot be read: " + s.inputs[0]);
-  std::cout << dumped(sweep_summary(in)) << '\n';
+  std::cout << dumped(sweep::sweep_summary(in)) << '\n';
   return 0;
 }
 
 // TASKS --out RESULTS: the shard's results appended after those RESULTS holds.
-int sweep(const SweepArgs& s) {
+int run_tasks(const SweepArgs& s) {
   if (s.inputs.size() != 1) throw InputError("TASKS", s.inputs.empty() ? "give the task file" : "give one task file");
   require_out(s);
   if (s.seed) throw InputError("--seed", "goes with --random");
@@ -144,13 +151,13 @@ int sweep(const SweepArgs& s) {
     file.open(s.inputs[0], std::ios::binary);
     if (!file) throw InputError("TASKS", "cannot be read: " + s.inputs[0]);
   }
-  const SweepResume resume = resume_point(*s.out, s.run);
+  const SweepResume resume = sweep::resume_point(*s.out, s.run);
   std::ofstream out(*s.out, std::ios::binary | std::ios::app);
   if (!out) throw core::OutputError("cannot write " + *s.out);
   std::optional<tbb::global_control> cap;
   if (s.threads > 0) cap.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(s.threads));
   const auto start = std::chrono::steady_clock::now();
-  const SweepCounts c = run_sweep(s.inputs[0] == "-" ? std::cin : file, out, s.run, resume);
+  const SweepCounts c = sweep::run_sweep(s.inputs[0] == "-" ? std::cin : file, out, s.run, resume);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << dumped({{"lines", c.lines}, {"results", c.results}, {"errors", c.errors},
                        {"resumed_after_line", resume.after_line}, {"seconds", seconds}})
@@ -166,7 +173,7 @@ int run_sweep_command(const Invocation& inv) {
   if (s.form == "random") return write_random(s);
   if (s.form == "merge") return merge(s);
   if (s.form == "summary") return summary(s);
-  return sweep(s);
+  return run_tasks(s);
 }
 
 std::string_view sweep_usage() { return kUsage; }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "command.h"
-#include "json_io.h"
+#include "screwmesh/spec/json_io.h"
 #include "screwmesh/core/input_error.h"
 
 #ifndef SCREWMESH_VERSION
@@ -69,7 +69,7 @@ std::string unknown_subcommand(const std::string& given) {
     names.push_back(c.name.data());
     list += (list.empty() ? "" : ", ") + std::string(c.name);
   }
-  const std::string nearest = nearest_name(given, names);
+  const std::string nearest = screwmesh::spec::nearest_name(given, names);
   return "unknown subcommand \"" + given + "\"" + (nearest.empty() ? "" : " (did you mean \"" + nearest + "\"?)") +
          "; the subcommands are " + list;
 }

@@ -5,7 +5,6 @@
 
 #include "screwmesh/cad/step_writer.h"
 #include "screwmesh/core/input_error.h"
-#include "screwmesh/export/write_part_files.h"
 #include "screwmesh/geom/link_solid.h"
 
 namespace screwmesh::pipeline {
@@ -67,25 +66,6 @@ void move_exact(Model& m, const std::vector<geom::RigidTransform>& moves) {
   for (std::size_t i = 0; i < moves.size() && i < m.parts.size(); ++i)
     if (const auto it = m.exact.find(m.parts[i].name); it != m.exact.end())
       for (cad::StepSolid& s : it->second) s.placement = moves[i] * s.placement;
-}
-
-std::vector<MeshOutput> step_stage(const Model& model, const std::filesystem::path& root, core::AtomicOutput& out) {
-  std::vector<std::string> names;
-  for (const core::Part& p : model.parts) names.push_back(p.name);
-  if (!model.assembly.empty()) names.push_back("assembly");
-  std::vector<MeshOutput> rows;
-  for (const std::string& name : names) {
-    const auto it = model.exact.find(name);
-    if (it == model.exact.end()) throw core::InputError("formats", "\"step\" cannot write part \"" + name + "\": it has no exact solid");
-    const std::filesystem::path path = root / export_::file_name(name, export_::MeshFormat::step);
-    cad::write_step(it->second, name, path, out);
-    MeshOutput row;  // no triangles: faces are exact surfaces
-    row.path = std::filesystem::relative(path, root);
-    row.part = name;
-    row.format = export_::MeshFormat::step;
-    rows.push_back(std::move(row));
-  }
-  return rows;
 }
 
 }  // namespace screwmesh::pipeline

@@ -1,7 +1,6 @@
 #pragma once
-// Internal: format step — which solids have exact B-reps, the links' exact solids beside their
-// meshes, their placement on the bed, and the STEP files of a model (cad::write_step).
-#include <filesystem>
+// Internal: format step — the links' exact solids beside their meshes and their placement on the
+// bed (output/step_files.h writes them; refuse_inexact_solids, job.h, says which solids have them).
 #include <vector>
 
 #include "screwmesh/core/atomic_output.h"
@@ -10,10 +9,6 @@
 #include "screwmesh/pipeline/job.h"
 
 namespace screwmesh::pipeline {
-
-// Refuses a job with format step and a solid that has no exact B-rep (the cylindroid's, and
-// those not built yet): core::InputError("formats", …) naming the solid and why, before any work.
-void refuse_inexact_solids(const Job& job);
 
 // Adds the exact solids of the links (Model::exact) for the parts link-1 … link-4 at the build
 // pose, and for the assembly at the pose of assembled_axes (mm), placed as posed_links places them.
@@ -32,9 +27,5 @@ std::vector<cad::StepSolid> exact_print(const LinkageMotion& motion, const std::
 
 // Moves the exact solids of m.parts[i] by moves[i] (the motions that laid the part's mesh on the bed).
 void move_exact(Model& m, const std::vector<geom::RigidTransform>& moves);
-
-// DIR/NAME.step for every part and the assembly: one named solid per part, as placed in the mesh
-// files. Staged in `out`. Throws cad::CadError.
-std::vector<MeshOutput> step_stage(const Model& model, const std::filesystem::path& root, core::AtomicOutput& out);
 
 }  // namespace screwmesh::pipeline

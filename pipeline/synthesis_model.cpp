@@ -23,7 +23,7 @@
 #include "screwmesh/figures/figure_palette.h"
 #include "screwmesh/figures/figure_presets.h"
 #include "screwmesh/figures/perez_gracia_figures.h"
-#include "side_by_side.h"
+#include "screwmesh/pipeline/side_by_side.h"
 #include "step_parts.h"
 #include "screwmesh/geom/link_solid.h"
 

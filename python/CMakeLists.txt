@@ -1,5 +1,5 @@
 # The Python module `screwmesh` (docs/python.md): the package python/screwmesh/ (pure Python) and
-# its extension screwmesh._core (pybind11 over the subcommands' library screwmesh_cli), laid out
+# its extension screwmesh._core (pybind11 over the library modules spec, report and output), laid out
 # in the build tree as ${CMAKE_BINARY_DIR}/python/screwmesh/, importable with
 # PYTHONPATH=${CMAKE_BINARY_DIR}/python; setup.py copies the same folder into the wheel.
 # Debian's Python (the one with python3-numpy and pybind11-dev), not a pyenv's first on PATH.
@@ -16,7 +16,8 @@ file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(screwmesh_python MODULE NO_EXTRAS ${sources})
 set_target_properties(screwmesh_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${SCREWMESH_PYTHON_PACKAGE})
-target_link_libraries(screwmesh_python PRIVATE screwmesh_cli TBB::tbb screwmesh_warnings)
+target_link_libraries(screwmesh_python PRIVATE screwmesh_spec screwmesh_report screwmesh_output TBB::tbb
+                      screwmesh_warnings)
 # The package's Python files beside the extension, copied again whenever they change.
 file(GLOB python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/screwmesh/*.py)
 foreach(f ${python_files})

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "json_io.h"
+#include "screwmesh/spec/json_io.h"
 #include "screwmesh/core/input_error.h"
 
 namespace screwmesh::python {
@@ -22,7 +22,7 @@ struct Where {
 
   std::string path() const {
     if (!parent) return *key;
-    return key ? cli::child_path(parent->path(), *key) : cli::index_path(parent->path(), index);
+    return key ? spec::child_path(parent->path(), *key) : spec::index_path(parent->path(), index);
   }
 };
 

@@ -5,9 +5,10 @@
 
 #include <tbb/global_control.h>
 
-#include "job.h"
-#include "output_folder.h"
-#include "report_json.h"
+#include "screwmesh/output/run_job.h"
+#include "screwmesh/output/output_folder.h"
+#include "screwmesh/report/report_json.h"
+#include "screwmesh/spec/run_spec.h"
 #include "screwmesh/core/input_error.h"
 
 namespace screwmesh::python {
@@ -36,26 +37,26 @@ json run_in_process(const json& spec, const std::string& out, int threads) {
   const auto cap = thread_cap(threads);
   try {
     if (out.empty()) throw core::InputError("out", "missing: give the output folder");
-    cli::OutputFolder folder(out, cli::OutputFolder::Layout::single);
-    cli::run_spec_json(spec, "spec", folder.staging());
+    output::OutputFolder folder(out, output::OutputFolder::Layout::single);
+    output::run_spec_json(spec, "spec", folder.staging());
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(folder.staging())) names.push_back(e.path().filename().string());
     folder.commit(names, [] { return true; });
-    return cli::read_json_input((folder.dir() / "manifest.json").string());
+    return spec::read_json_input((folder.dir() / "manifest.json").string());
   } catch (const core::InputError& e) {
     throw as_out_argument(e);
   }
 }
 
 json report_of_spec(const json& spec) {
-  const cli::RunSpec s = cli::parse_run_spec(spec);
+  const spec::RunSpec s = spec::parse_run_spec(spec);
   pipeline::ModelOptions options = s.job.model;
-  for (const pipeline::FigureRequest& f : s.job.figures)  // as pipeline::run_job: figures may need the links
+  for (const pipeline::FigureRequest& f : s.job.figures)  // as pipeline::build_job_model: figures may need the links
     options.links_shown = options.links_shown || pipeline::preset_shows_links(f.preset);
   try {
-    return cli::report_json(pipeline::build_model(s.job.task, options).report);
+    return report::report_json(pipeline::build_model(s.job.task, options).report);
   } catch (const core::InputError& e) {
-    throw cli::at_spec_path(e, s.task_kind);
+    throw spec::at_spec_path(e, s.task_kind);
   }
 }
 

@@ -16,7 +16,10 @@
 #include "python_errors.h"
 #include "run_in_process.h"
 #include "screwmesh/export/import_mesh.h"
-#include "subcommands.h"
+#include "screwmesh/spec/check_json.h"
+#include "screwmesh/spec/cylindroid_json.h"
+#include "screwmesh/spec/screw_json.h"
+#include "screwmesh/spec/synthesis_json.h"
 
 namespace screwmesh::python {
 
@@ -43,14 +46,14 @@ py::object computed(json (*compute)(const json&), const json& in) {
 }
 
 py::object synthesize(py::handle positions, py::handle relative_screws) {
-  return computed(cli::compute_synth, input_of({{"positions", positions}, {"relative_screws", relative_screws}}));
+  return computed(spec::compute_synth, input_of({{"positions", positions}, {"relative_screws", relative_screws}}));
 }
 
 // Python spells the contract's "from" from_ (a keyword); errors name it so.
 py::object screw(py::handle transform, py::handle from, py::handle to) {
   const json in = input_of({{"transform", transform}, {"from", from}, {"to", to}});
   try {
-    return computed(cli::compute_screw, in);
+    return computed(spec::compute_screw, in);
   } catch (const core::InputError& e) {
     if (e.field_path.rfind("from", 0) != 0) throw;
     throw core::InputError("from_" + e.field_path.substr(4), e.reason);
@@ -59,7 +62,7 @@ py::object screw(py::handle transform, py::handle from, py::handle to) {
 
 py::object cylindroid(py::handle line_displacement, py::handle screws, py::handle alphas, py::handle samples,
                       py::handle combine) {
-  return computed(cli::compute_cylindroid, input_of({{"line_displacement", line_displacement},
+  return computed(spec::compute_cylindroid, input_of({{"line_displacement", line_displacement},
                                                      {"screws", screws},
                                                      {"alphas", alphas},
                                                      {"samples", samples},
@@ -94,7 +97,7 @@ py::object check(py::handle paths, bool print) {
     py::gil_scoped_release release;
     std::vector<core::TriangleMesh> meshes;
     for (const std::string& f : files) meshes.push_back(export_::import_mesh(f));
-    out = cli::check_json(meshes, files, print);
+    out = spec::check_json(meshes, files, print);
   }
   return to_python(out);
 }

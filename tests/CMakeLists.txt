@@ -17,9 +17,14 @@ endfunction()
 screwmesh_test_suite(core_tests core screwmesh_core)
 screwmesh_test_suite(geom_tests geom screwmesh_geom)
 screwmesh_test_suite(cli_tests cli screwmesh_cli)
-# report.html in headless Chromium (issue 18, tests/cli/report_browser.js): every run sample's
+# The command line's library modules (docs/architecture.md); their tests mirror them.
+screwmesh_test_suite(spec_tests spec screwmesh_spec)
+screwmesh_test_suite(report_tests report screwmesh_report)
+screwmesh_test_suite(output_tests output screwmesh_output)
+screwmesh_test_suite(sweep_tests sweep screwmesh_sweep)
+# report.html in headless Chromium (issue 18, tests/report/report_browser.js): every run sample's
 # page; fails, never skips, without node, playwright-core or chromium (scripts/setup installs them).
-add_test(NAME report_browser COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.js
+add_test(NAME report_browser COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/report/report_browser.js
          $<TARGET_FILE:screwmesh> ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_browser PROPERTIES TIMEOUT 600)
 # Data flows one way: no module includes one above it (docs/architecture.md).
@@ -66,7 +71,7 @@ add_subdirectory(sweep)
 find_path(SCREWMESH_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(SCREWMESH_MUJOCO_LIBRARY mujoco)
 if(SCREWMESH_MUJOCO_INCLUDE_DIR AND SCREWMESH_MUJOCO_LIBRARY AND TARGET screwmesh_pipeline)
-  screwmesh_test_suite(mujoco_tests mujoco screwmesh_pipeline)
+  screwmesh_test_suite(mujoco_tests mujoco screwmesh_output)
   target_include_directories(mujoco_tests SYSTEM PRIVATE ${SCREWMESH_MUJOCO_INCLUDE_DIR})
   target_link_libraries(mujoco_tests PRIVATE ${SCREWMESH_MUJOCO_LIBRARY} nlohmann_json::nlohmann_json)
 else()

@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$1"
 # module folder → the modules it may include (itself included)
+below_pipeline="core geom mesh export cad raytrace figures pipeline"
 declare -A allowed=(
   [core]="core"
   [geom]="core geom"
@@ -12,7 +13,13 @@ declare -A allowed=(
   [cad]="core geom cad"
   [raytrace]="core geom raytrace"
   [figures]="core geom raytrace figures"
-  [pipeline]="core geom mesh export cad raytrace figures pipeline"
+  [pipeline]="$below_pipeline"
+  [spec]="$below_pipeline spec"
+  [report]="$below_pipeline spec report"
+  [output]="$below_pipeline spec report output"
+  [sweep]="$below_pipeline spec sweep"
+  [cli]="$below_pipeline spec report output sweep"
+  [python]="$below_pipeline spec report output"
 )
 status=0
 for dir in "${!allowed[@]}"; do
@@ -22,6 +29,19 @@ for dir in "${!allowed[@]}"; do
     while IFS= read -r used; do
       [[ " ${allowed[$dir]} " == *" $used "* ]] || { echo "$f includes screwmesh/$used/ (module $dir may use: ${allowed[$dir]})"; status=1; }
     done < <(grep -oE '#include "screwmesh/[a-z_]+/' "$f" | sed 's|#include "screwmesh/||; s|/$||' | sort -u)
+  done
+done
+# The executable's own headers (cli/*.h) are no library's: only cli/ and its tests include them.
+for h in cli/*.h; do
+  name=$(basename "$h")
+  for f in $(grep -rlF "#include \"$name\"" --include='*.cpp' --include='*.h' "${!allowed[@]}" bench tests | grep -vE '^(cli|tests/cli)/' || true); do
+    echo "$f includes the executable's $h"; status=1
+  done
+done
+# The report is text and the spec is reading: neither writes a file (output/ fills the folder).
+for dir in spec report; do
+  for f in $(grep -rlE '#include "screwmesh/core/atomic_output.h"' "$dir" || true); do
+    echo "$f writes files (screwmesh/core/atomic_output.h): only output/ fills the output folder"; status=1
   done
 done
 exit $status

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "json_io.h"
-#include "run_spec.h"
+#include "screwmesh/spec/json_io.h"
+#include "screwmesh/spec/run_spec.h"
 #include "scratch_dir.h"
 
 namespace screwmesh::test {
@@ -47,7 +47,7 @@ class CliHostileInputs : public ScratchDir {
 // A spec is read whole before it is parsed, and parsing costs ~17 bytes of memory a byte: the
 // size is bounded first, from the file's size or while reading standard input.
 TEST_F(CliHostileInputs, AnInputBeyondTheSizeLimitIsRefusedNamingTheLimit) {
-  const std::size_t limit = cli::kMaxJsonInputBytes;
+  const std::size_t limit = spec::kMaxJsonInputBytes;
   EXPECT_EQ(limit, 4u << 20);
   const std::string over = kIdentity + std::string(limit + 1 - kIdentity.size(), ' ');
   const fs::path big = write("big.json", over);
@@ -109,14 +109,14 @@ TEST_F(CliHostileInputs, TwoFiguresThatWouldWriteOneFileAreRefusedAtTheLaterName
 
 TEST(RunSpecFigureNames, FiguresThatWriteDistinctFilesAreAccepted) {
   const auto spec = [](const std::string& figures) {
-    return cli::parse_json("{" + kTask + R"(, "figures": [)" + figures + "]}", "spec");
+    return spec::parse_json("{" + kTask + R"(, "figures": [)" + figures + "]}", "spec");
   };
   // The same stem in two formats, and a still named past a sequence's last frame.
-  EXPECT_EQ(cli::parse_run_spec(spec(R"({"name": "a", "preset": "parts"}, {"name": "a", "preset": "parts", "format": "svg"})"))
+  EXPECT_EQ(spec::parse_run_spec(spec(R"({"name": "a", "preset": "parts"}, {"name": "a", "preset": "parts", "format": "svg"})"))
                 .job.figures.size(), 2u);
-  EXPECT_EQ(cli::parse_run_spec(spec(R"({"name": "m", "preset": "bennett-motion", "frames": 2}, {"name": "m-0002", "preset": "parts"})"))
+  EXPECT_EQ(spec::parse_run_spec(spec(R"({"name": "m", "preset": "bennett-motion", "frames": 2}, {"name": "m-0002", "preset": "parts"})"))
                 .job.figures.size(), 2u);
-  EXPECT_THROW(cli::parse_run_spec(spec(R"({"name": "m", "preset": "bennett-motion", "frames": 3}, {"name": "m-0002", "preset": "parts"})")),
+  EXPECT_THROW(spec::parse_run_spec(spec(R"({"name": "m", "preset": "bennett-motion", "frames": 3}, {"name": "m-0002", "preset": "parts"})")),
                core::InputError);
 }
 

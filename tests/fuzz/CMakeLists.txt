@@ -13,17 +13,16 @@ endif()
 
 set(fuzz_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_json_inputs.cpp
-  ${PROJECT_SOURCE_DIR}/cli/json_io.cpp
-  ${PROJECT_SOURCE_DIR}/cli/json_stop.cpp
-  ${PROJECT_SOURCE_DIR}/cli/json_command.cpp
-  ${PROJECT_SOURCE_DIR}/cli/run_spec.cpp
-  ${PROJECT_SOURCE_DIR}/cli/figure_page_spec.cpp
-  ${PROJECT_SOURCE_DIR}/cli/cmd_screw.cpp
-  ${PROJECT_SOURCE_DIR}/cli/cmd_cylindroid.cpp
-  ${PROJECT_SOURCE_DIR}/cli/cylindroid_of_line_displacement.cpp
-  ${PROJECT_SOURCE_DIR}/cli/cylindroid_of_screws.cpp
-  ${PROJECT_SOURCE_DIR}/cli/generator_combination_json.cpp
-  ${PROJECT_SOURCE_DIR}/cli/read_task.cpp
+  ${PROJECT_SOURCE_DIR}/spec/json_io.cpp
+  ${PROJECT_SOURCE_DIR}/spec/json_stop.cpp
+  ${PROJECT_SOURCE_DIR}/spec/run_spec.cpp
+  ${PROJECT_SOURCE_DIR}/spec/figure_page_spec.cpp
+  ${PROJECT_SOURCE_DIR}/spec/screw_json.cpp
+  ${PROJECT_SOURCE_DIR}/spec/cylindroid_json.cpp
+  ${PROJECT_SOURCE_DIR}/spec/cylindroid_of_line_displacement.cpp
+  ${PROJECT_SOURCE_DIR}/spec/cylindroid_of_screws.cpp
+  ${PROJECT_SOURCE_DIR}/spec/generator_combination_json.cpp
+  ${PROJECT_SOURCE_DIR}/spec/read_task.cpp
   ${PROJECT_SOURCE_DIR}/pipeline/task.cpp
   ${PROJECT_SOURCE_DIR}/export/mesh_format.cpp
   ${PROJECT_SOURCE_DIR}/raytrace/camera.cpp
@@ -34,7 +33,7 @@ get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(fuzz_exe ${CMAKE_BINARY_DIR}/bin/fuzz_json_inputs)
 add_custom_command(OUTPUT ${fuzz_exe}
   COMMAND ${SCREWMESH_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-          -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/core/include -I${PROJECT_SOURCE_DIR}/geom/include -I${PROJECT_SOURCE_DIR}/geom/mesh/include -I${PROJECT_SOURCE_DIR}/cli
+          -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/core/include -I${PROJECT_SOURCE_DIR}/geom/include -I${PROJECT_SOURCE_DIR}/geom/mesh/include -I${PROJECT_SOURCE_DIR}/spec/include
           -I${PROJECT_SOURCE_DIR}/pipeline/include -I${PROJECT_SOURCE_DIR}/cad/include -I${PROJECT_SOURCE_DIR}/figures/include -I${PROJECT_SOURCE_DIR}/export/include -I${PROJECT_SOURCE_DIR}/raytrace/include
           -I${eigen_include} ${fuzz_sources} ${geom_sources} -o ${fuzz_exe}
   DEPENDS ${fuzz_sources} ${geom_sources}

@@ -5,19 +5,20 @@
 #include <cstdint>
 #include <string>
 
-#include "json_io.h"
-#include "run_spec.h"
-#include "subcommands.h"
+#include "screwmesh/spec/json_io.h"
+#include "screwmesh/spec/run_spec.h"
+#include "screwmesh/spec/cylindroid_json.h"
+#include "screwmesh/spec/screw_json.h"
 
 namespace {
 
-using screwmesh::cli::json;
+using screwmesh::spec::json;
 
 using Reader = void (*)(const json&);
 
-void read_spec(const json& j) { (void)screwmesh::cli::parse_run_spec(j); }
-void read_screw(const json& j) { (void)screwmesh::cli::compute_screw(j); }
-void read_cylindroid(const json& j) { (void)screwmesh::cli::compute_cylindroid(j); }
+void read_spec(const json& j) { (void)screwmesh::spec::parse_run_spec(j); }
+void read_screw(const json& j) { (void)screwmesh::spec::compute_screw(j); }
+void read_cylindroid(const json& j) { (void)screwmesh::spec::compute_cylindroid(j); }
 
 Reader pick(std::uint8_t selector) {
   switch (selector) {
@@ -34,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Reader reader = pick(data[0]);
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
-    reader(screwmesh::cli::parse_json(text, "<fuzz>"));
+    reader(screwmesh::spec::parse_json(text, "<fuzz>"));
   } catch (const screwmesh::core::InputError&) {
   }
   return 0;

@@ -1,5 +1,5 @@
 #pragma once
-// The default sample's MJCF model (solid mjcf, written once by pipeline::run_job), loaded in
+// The default sample's MJCF model (solid mjcf, written once by output::write_job_files), loaded in
 // MuJoCo 2.2, with the Bennett relation the simulation must follow and the loop's residual.
 #include <cmath>
 #include <filesystem>
@@ -10,7 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "screwmesh/geom/bennett_linkage.h"
-#include "screwmesh/pipeline/job.h"
+#include "screwmesh/output/write_job_files.h"
 
 namespace screwmesh::test {
 
@@ -38,7 +38,7 @@ using DataPtr = std::unique_ptr<mjData, MujocoDeleter>;
 // The written model and what it claims.
 struct WrittenModel {
   std::filesystem::path dir;      // the run's output folder
-  pipeline::JobFiles files;       // its model (the links, mjcf) and manifest rows
+  output::JobFiles files;        // its model (the links, mjcf) and manifest rows
   geom::BennettLinkage linkage;   // the synthesis' linkage (angles do not depend on the scale)
 };
 

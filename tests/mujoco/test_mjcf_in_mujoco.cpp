@@ -32,7 +32,7 @@ class MjcfInMujoco : public ::testing::Test {
     pipeline::Job job;
     job.task = default_task();
     job.model.solids = {"mjcf"};
-    written->files = pipeline::run_job(job, written->dir);
+    written->files = output::write_job_files(job, written->dir);
     const auto& dyads = written->files.model.report.synthesis->dyads;
     written->linkage = geom::BennettLinkage::from_dyads(dyads[0].world.fixed_axis, dyads[0].world.moving_axis,
                                                         dyads[1].world.fixed_axis, dyads[1].world.moving_axis, 1e-7);

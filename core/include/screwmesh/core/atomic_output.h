@@ -3,7 +3,7 @@
 // place together by commit(), so that a failed write leaves neither a partial file nor a stray
 // temporary (rename within one directory is atomic on POSIX file systems). The one way every
 // module writes a file: meshes (export), PNGs (raytrace), report.json and manifest.json (cli).
-// The run's output folder (cli/output_folder.h) then moves the staged files into place as a whole.
+// The run's output folder (output/include/screwmesh/output/output_folder.h) then moves the staged files into place as a whole.
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>

@@ -1,9 +1,7 @@
 #pragma once
 // Job: one spec's work as typed values — its task, the model options, the export formats and the
-// figures — and run_job, which computes the model and writes every mesh file and figure of it.
+// figures — and the model it asks for (output::write_job_files writes its files).
 #include <cstddef>
-#include <filesystem>
-#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -38,38 +36,18 @@ struct Job {
   std::vector<FigureRequest> figures;
 };
 
-// A file the job wrote, for the manifest (paths relative to the output folder).
-struct MeshOutput {
-  std::filesystem::path path;
-  std::string part;
-  export_::MeshFormat format;
-  std::size_t triangles = 0;
-  std::string format_label;  // when not empty, the manifest's format instead of format's name ("mjcf")
-};
-struct FigureOutput {
-  std::filesystem::path path;
-  int width = 0, height = 0;
-};
-
-struct JobFiles {
-  Model model;
-  std::vector<MeshOutput> meshes;
-  std::vector<FigureOutput> figures;
-};
-
 // A solid the tool made fails the validity check: an error (exit 3), never a warning.
 struct InvalidMeshError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The fraction (0…1) of a job's steps done — geometry, export, then each figure.
-using JobProgress = std::function<void(double)>;
+// Refuses a job with format step and a solid that has no exact B-rep (the cylindroid's, and
+// those not built yet): core::InputError("formats", …) naming the solid and why, before any work.
+void refuse_inexact_solids(const Job& job);
 
-// Builds the model and writes its files into dir (which must exist): every solid checked, then
-// written in every format, and every figure rendered. Throws core::InputError naming the argument
-// (build_model's, or "figures[i].preset" / "figures[i].frames"), InvalidMeshError for a solid
-// that fails the check, std::runtime_error for a file that cannot be written.
-JobFiles run_job(const Job& job, const std::filesystem::path& dir, const JobProgress& progress = {});
+// The job's model: its options with the links made when a figure shows them, then build_model.
+// Throws as build_model, after refuse_inexact_solids.
+Model build_job_model(const Job& job);
 
 // Whether the preset draws the links (its shows_links in figures' registry, figure_presets.h):
 // then the links are made even when no link solid is asked for.

@@ -1,7 +1,7 @@
 #pragma once
 // A design sweep's one task (docs/sweeps.md): which stage of the pipeline a sweep runs, the
 // deterministic share of tasks a shard of a sweep takes, the outcome of one task, and the seeded
-// random tasks of `screwmesh sweep --random`. No JSON here: cli/sweep_lines.h reads and writes
+// random tasks of `screwmesh sweep --random`. No JSON here: screwmesh/sweep/sweep_lines.h reads and writes
 // the lines of a sweep's files.
 #include <cstdint>
 #include <optional>

@@ -1,0 +1,14 @@
+#pragma once
+// report.json (docs/cli.md "The output folder"): the exact numbers of a job's typed report.
+#include "screwmesh/spec/json_io.h"
+#include "screwmesh/pipeline/model.h"
+
+namespace screwmesh::report {
+
+using nlohmann::json;
+
+// report.json: the task kind, scale and description, and the numbers of the task's geometry in
+// the same shapes as the subcommands print them ("cylindroid", "synthesis"), with "assembly".
+json report_json(const pipeline::Report& r);
+
+}  // namespace screwmesh::report

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "screwmesh/report/report_html.h"
+#include "screwmesh/report/report_json.h"
 #include "screwmesh/export/write_mesh.h"
 #include "screwmesh/output/write_text.h"
 
@@ -85,7 +86,7 @@ std::string base64(const std::string& bytes) {
 
 void write_report(const fs::path& dir, const json& spec, const json& report, const json& manifest,
                   const pipeline::Model& model, core::AtomicOutput& out) {
-  ReportPage page{spec, report, manifest, std::nullopt, false};
+  ReportPage page{spec, report, manifest, std::nullopt, false, report::report_units(model.report)};
   const fs::path bundle = viewer_bundle();
   std::string glb;
   page.view = choose_view(dir, model, out, glb);

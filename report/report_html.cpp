@@ -108,7 +108,7 @@ std::string files_section(const json& report, const json& manifest) {
 }  // namespace
 
 std::string report_html(const ReportPage& page) {
-  ReportTables tables(page.report);
+  ReportTables tables(page.report, page.units);
   const std::string results = tables.results();
   const std::string proof = tables.proof();
   const std::string verdict = tables.all_pass() ? "<p class=\"pass\" id=\"verdict\">Every residual is within its tolerance.</p>\n"

@@ -4,6 +4,7 @@
 
 #include "screwmesh/spec/check_json.h"
 #include "screwmesh/spec/cylindroid_json.h"
+#include "screwmesh/spec/json_units.h"
 #include "screwmesh/spec/synthesis_json.h"
 
 namespace screwmesh::report {
@@ -89,6 +90,14 @@ json report_json(const pipeline::Report& r) {
   out["scale_mm"] = r.scale_mm;
   if (!r.description.empty()) out["description"] = r.description;
   return out;
+}
+
+json report_units(const pipeline::Report& r) {
+  json units = json::object();
+  if (r.line_displacement) units["cylindroid"] = spec::finite_screw_cylindroid_units();
+  if (r.screws) units["cylindroid"] = spec::two_screw_cylindroid_units();
+  if (r.synthesis) units["synthesis"] = spec::synthesis_units();
+  return units;
 }
 
 }  // namespace screwmesh::report

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "screwmesh/report/html_text.h"
+#include "screwmesh/spec/json_units.h"
 
 namespace screwmesh::report {
 
@@ -17,19 +18,6 @@ std::string header_row(const std::vector<std::string>& header) {
   std::string out = "<tr>";
   for (const std::string& h : header) out += "<th>" + h + "</th>";
   return out + "</tr>\n";
-}
-
-// The last member name of a pointer, skipping array indices: "/a/b/2/c/1" → "c".
-std::string last_key(const std::string& ptr) {
-  std::string key;
-  std::size_t end = ptr.size();
-  while (end > 0) {
-    const std::size_t start = ptr.rfind('/', end - 1);
-    key = ptr.substr(start + 1, end - start - 1);
-    if (key.empty() || !std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; })) break;
-    end = start;
-  }
-  return key;
 }
 
 // The largest magnitude of a number or of an array of numbers.
@@ -56,7 +44,7 @@ void leaves(const json& v, const std::string& ptr, std::vector<std::string>& out
 
 }  // namespace
 
-ReportTables::ReportTables(const json& report) : report_(report) {
+ReportTables::ReportTables(const json& report, const json& units) : report_(report), units_(units) {
   // Residuals of translations are relative to the task's length scale (RRSynthesis::scale).
   if (report_.contains(Ptr("/synthesis/scale"))) length_scale_ = report_.at(Ptr("/synthesis/scale")).get<double>();
 }
@@ -80,25 +68,7 @@ std::string ReportTables::table(const std::string& id, const std::string& captio
   return out + "</table>\n";
 }
 
-std::string ReportTables::unit_of(const std::string& ptr) const {
-  const std::string key = last_key(ptr);
-  const auto is = [&](std::initializer_list<const char*> keys) {
-    return std::any_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; });
-  };
-  if (key.ends_with("_deg")) return "°";
-  if (key.ends_with("_mm") || ptr.find("_mm/") != std::string::npos) return "mm";
-  if (is({"pitch", "pitch_max", "pitch_min"})) {
-    // Parkin pitches (translation / 2 tan(θ/2)) are lengths; instantaneous ones length per radian.
-    const bool parkin = ptr.starts_with("/synthesis/principal_frame") || report_.contains(Ptr("/cylindroid/basis"));
-    return parkin && !ptr.starts_with("/synthesis/relative_screws") ? "u" : "u/rad";
-  }
-  if (is({"sin_rho_over_r", "sin_xi_over_p"})) return "1/u";
-  if (is({"transform", "principal_frame", "sticher_frame"})) return "last column u";
-  if (is({"point", "moment", "translation", "parkin_pitch", "a", "b", "c", "r", "p", "d", "h", "z0", "scale", "ends",
-          "ends_y", "feet", "y_mid", "y1", "y2", "nodal_y", "max_residual"}))
-    return "u";
-  return "";  // directions, counts, flags, names, and what this table does not know
-}
+std::string ReportTables::unit_of(const std::string& ptr) const { return spec::unit_at(units_, ptr); }
 
 std::string ReportTables::key_values(const std::string& id, const std::string& caption, const std::string& prefix,
                                      const std::vector<std::pair<std::string, std::string>>& keys_and_names) {

@@ -11,6 +11,7 @@
 #include "screwmesh/report/report_guide.h"
 #include "screwmesh/report/report_html.h"
 #include "scratch_dir.h"
+#include "screwmesh/spec/json_units.h"
 #include "screwmesh/spec/synthesis_json.h"
 
 namespace screwmesh::test {
@@ -40,7 +41,8 @@ json manifest() {
 }
 
 std::string page_of(const json& report, const json& spec = {{"description", "d"}, {"task", {{"k", 1}}}}) {
-  return report::report_html({spec, report, manifest(), report::ReportView{"motion.glb", true, {0.0, 1.0}, ""}, true});
+  return report::report_html({spec, report, manifest(), report::ReportView{"motion.glb", true, {0.0, 1.0}, ""}, true,
+                              {{"synthesis", spec::synthesis_units()}}});
 }
 
 // Every (pointer, full text) of a cell naming a pointer into report.json: the value on hover (its

@@ -32,6 +32,7 @@ struct ReportPage {
   json manifest;  // manifest.json's value
   std::optional<ReportView> view;  // unset: the run has no solid to show
   bool viewer_bundled = false;     // report-assets/three-viewer.js is there; else the page says why there is no 3D view
+  json units;                      // the units of report's numbers (report_units); null: only the keys' own suffixes
 };
 
 // The page's HTML; its 3D view reads window.SCREWMESH_VIEW from report-assets/view.js and

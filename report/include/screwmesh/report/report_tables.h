@@ -24,8 +24,9 @@ inline constexpr double kResidualTolerance = geom::BennettLinkage::kDefaultToler
 
 class ReportTables {
  public:
-  // report: report_json's value (its keys "synthesis" / "cylindroid" / "assembly", "scale_mm").
-  explicit ReportTables(const json& report);
+  // report: report_json's value (its keys "synthesis" / "cylindroid" / "assembly", "scale_mm");
+  // units: report_units' declaration of its units (spec/json_units.h).
+  ReportTables(const json& report, const json& units);
 
   // The result tables, with units: for a synthesis the relative screws, the dyads (world and
   // principal frame), Modified Yu's (a, b, c, κ), the joint angles, the Bennett parameters and
@@ -49,6 +50,7 @@ class ReportTables {
   // A two-column table of the values at prefix + "/" + key, each named and with its unit.
   std::string key_values(const std::string& id, const std::string& caption, const std::string& prefix,
                          const std::vector<std::pair<std::string, std::string>>& keys_and_names);
+  // The declared unit of the value at ptr (spec::unit_at over units_).
   std::string unit_of(const std::string& ptr) const;
   std::string synthesis_tables();
   std::string cylindroid_tables();
@@ -57,6 +59,7 @@ class ReportTables {
   std::string residual_row(const std::string& name, const std::string& ptr, const std::string& kind);
 
   const json& report_;
+  const json& units_;
   double length_scale_ = 1.0;
   std::set<std::string> shown_;
   int failures_ = 0;

@@ -9,16 +9,9 @@ target_link_libraries(screwmesh_bench PRIVATE screwmesh_geom benchmark::benchmar
 target_compile_definitions(screwmesh_bench PRIVATE SCREWMESH_EXE="$<TARGET_FILE:screwmesh>"
                                                    SCREWMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(screwmesh_bench screwmesh)
-if(TARGET screwmesh_raytrace)
-  # The renderer's benchmark replays its rays through the internal headers beside its sources.
-  target_link_libraries(screwmesh_bench PRIVATE screwmesh_raytrace)
-  target_include_directories(screwmesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/raytrace)
-endif()
+# The renderer's benchmark replays its rays through the internal headers beside its sources.
+target_link_libraries(screwmesh_bench PRIVATE screwmesh_raytrace)
+target_include_directories(screwmesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/raytrace)
 # bench_synth_json times the synth subcommand's computation (the Python module's baseline).
 target_link_libraries(screwmesh_bench PRIVATE screwmesh_spec)
-# The benchmarks of the optional modules, once their library exists.
-foreach(module mesh export cad)
-  if(TARGET screwmesh_${module})
-    target_link_libraries(screwmesh_bench PRIVATE screwmesh_${module})
-  endif()
-endforeach()
+target_link_libraries(screwmesh_bench PRIVATE screwmesh_mesh screwmesh_export screwmesh_cad)

@@ -56,7 +56,7 @@ const pipeline::Model& default_model() {
   static const pipeline::Model m = [] {
     std::ifstream in(std::string(SCREWMESH_SOURCE_DIR) + "/samples/default.json");
     pipeline::Job job = cli::parse_run_spec(nlohmann::json::parse(in)).job;
-    job.model.solids = {"tetrahedron", "clearance-coupon", "kit"};
+    job.model.solids = {pipeline::Solid::tetrahedron, pipeline::Solid::clearance_coupon, pipeline::Solid::kit};
     return pipeline::build_model(job.task, job.model);
   }();
   return m;

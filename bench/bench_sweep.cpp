@@ -6,7 +6,7 @@
 
 #include <tbb/global_control.h>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/pipeline/sweep.h"
 
 namespace {

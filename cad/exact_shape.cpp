@@ -23,6 +23,7 @@
 #include <gp_Trsf.hxx>
 
 #include "hull_shape.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::cad {
 namespace {
@@ -30,7 +31,7 @@ namespace {
 gp_Pnt point(const geom::Vec3& p) { return {p.x(), p.y(), p.z()}; }
 gp_Dir direction(const geom::Vec3& d) { return {d.x(), d.y(), d.z()}; }
 
-[[noreturn]] void fail(const StepSolid& s, const std::string& why) { throw CadError("solid " + s.name + ": " + why); }
+[[noreturn]] void fail(const StepSolid& s, const std::string& why) { throw core::Error(core::ErrorKind::internal, "solid " + s.name + ": " + why); }
 
 // The rod as OCCT's exact cylinder: one cylindrical face and two planar discs.
 TopoDS_Shape rod_shape(const geom::RoundRod& r) {

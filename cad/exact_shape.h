@@ -9,7 +9,7 @@ namespace screwmesh::cad {
 
 // The fusion of the solid's rods (exact cylinders), turned profiles (revolved polygons: planes,
 // cylinders and cones) and polyhedra (planes), its coplanar and co-cylindrical faces merged, then placed (mm). Throws
-// CadError naming the solid when a boolean fails or the result is not one valid closed solid.
+// core::Error (internal) naming the solid when a boolean fails or the result is not one valid closed solid.
 TopoDS_Solid exact_shape(const StepSolid& solid);
 
 }  // namespace screwmesh::cad

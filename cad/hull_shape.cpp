@@ -31,6 +31,7 @@
 #include <gp_Cylinder.hxx>
 
 #include "screwmesh/cad/step_writer.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::cad {
 namespace {
@@ -130,7 +131,7 @@ class HullBuilder {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& why) const { throw CadError("solid " + solid_ + ": " + why); }
+  [[noreturn]] void fail(const std::string& why) const { throw core::Error(core::ErrorKind::internal, "solid " + solid_ + ": " + why); }
   Vec3 centre(int end) const { return end == 0 ? a_ : b_; }
   Vec3 radial(double phi) const { return std::cos(phi) * e1_ + std::sin(phi) * e2_; }
   Vec3 tangent(double phi) const { return -std::sin(phi) * e1_ + std::cos(phi) * e2_; }
@@ -321,7 +322,7 @@ TopoDS_Shape ball_hull(const geom::ConvexHullSolid& h, const std::string& solid)
     if ((p - h.from).norm() > h.radius && std::none_of(out.begin(), out.end(), [&](const Vec3& o) { return (o - p).norm() < 1e-9; }))
       out.push_back(p);
   if (out.empty()) return BRepPrimAPI_MakeSphere(pnt(h.from), h.radius).Shape();
-  if (out.size() > 1) throw CadError("solid " + solid + ": a ball's hull with more than one point is not built");
+  if (out.size() > 1) throw core::Error(core::ErrorKind::internal, "solid " + solid + ": a ball's hull with more than one point is not built");
   const Vec3 c = h.from, w = (out[0] - c).normalized(), e = geom::any_perpendicular(w);
   const double dist = (out[0] - c).norm(), alpha = std::acos(h.radius / dist);
   const auto at = [&](double t) { return c + h.radius * (std::cos(t) * w + std::sin(t) * e); };
@@ -337,7 +338,7 @@ TopoDS_Shape ball_hull(const geom::ConvexHullSolid& h, const std::string& solid)
 }  // namespace
 
 TopoDS_Shape hull_shape(const geom::ConvexHullSolid& hull, const std::string& solid) {
-  if (!(hull.radius > 0)) throw CadError("solid " + solid + ": a hull's rod has no radius");
+  if (!(hull.radius > 0)) throw core::Error(core::ErrorKind::internal, "solid " + solid + ": a hull's rod has no radius");
   if ((hull.to - hull.from).norm() < 1e-12) return ball_hull(hull, solid);
   return HullBuilder(hull, solid).build();
 }

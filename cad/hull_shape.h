@@ -12,7 +12,7 @@
 
 namespace screwmesh::cad {
 
-// The hull as one closed solid (mm). Throws CadError naming `solid` when it cannot be made.
+// The hull as one closed solid (mm). Throws core::Error (internal) naming `solid` when it cannot be made.
 TopoDS_Shape hull_shape(const geom::ConvexHullSolid& hull, const std::string& solid);
 
 }  // namespace screwmesh::cad

@@ -21,6 +21,7 @@
 #include <TopoDS_Compound.hxx>
 
 #include "exact_shape.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::cad {
 namespace {
@@ -62,7 +63,7 @@ void name_parts(STEPControl_Writer& w, std::span<const StepSolid> solids, const 
   const auto products = entities<StepBasic_Product>(w.Model());
   const std::size_t n = solids.size();
   if (breps.size() != n || products.size() != (n == 1 ? 1 : n + 1))
-    throw CadError(path.string() + ": the STEP writer made " + std::to_string(breps.size()) + " solids of " + std::to_string(n));
+    throw core::Error(core::ErrorKind::internal, path.string() + ": the STEP writer made " + std::to_string(breps.size()) + " solids of " + std::to_string(n));
   const auto name = [](const Handle(StepBasic_Product)& p, const std::string& s) {
     p->SetId(text(s));
     p->SetName(text(s));
@@ -103,7 +104,7 @@ void write_step(std::span<const StepSolid> solids, const std::string& product, c
   configure();
   const TopoDS_Shape root = shapes.size() == 1 ? TopoDS_Shape(shapes.front()) : TopoDS_Shape(compound);
   if (w.Transfer(root, STEPControl_ManifoldSolidBrep) != IFSelect_RetDone)
-    throw CadError(path.string() + ": OpenCASCADE could not translate the solids to STEP");
+    throw core::Error(core::ErrorKind::internal, path.string() + ": OpenCASCADE could not translate the solids to STEP");
   name_parts(w, solids, product, path);
   fix_header(w, path);
   if (w.Write(out.temporary_for(path).c_str()) != IFSelect_RetDone) throw core::OutputError(path.string() + ": cannot write");

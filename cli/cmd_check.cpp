@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/spec/check_json.h"
 #include "subcommands.h"
@@ -34,7 +35,7 @@ int run_check(const Invocation& inv) {
   const spec::json files = spec::check_json(meshes, inv.inputs, inv.print);
   std::cout << spec::dumped(spec::json{{"files", files}}) << '\n';
   const bool all_valid = std::all_of(files.begin(), files.end(), [](const spec::json& f) { return f["valid"] == true; });
-  return all_valid ? 0 : 3;
+  return all_valid ? 0 : core::exit_code(core::ErrorKind::invalid_mesh);
 }
 
 }  // namespace screwmesh::cli

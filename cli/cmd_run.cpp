@@ -15,7 +15,7 @@
 #include <tbb/global_control.h>
 
 #include "run_progress.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/output/batch_folders.h"
 #include "screwmesh/output/output_folder.h"
 #include "screwmesh/output/run_job.h"
@@ -78,7 +78,7 @@ json outcomes_json(const std::vector<JobOutcome>& outcomes) {
 
 std::vector<JobOutcome> outcomes_of(const std::string& text) {
   const json all = json::parse(text, nullptr, false);
-  if (!all.is_array()) throw std::runtime_error("the run's worker process handed back no result");
+  if (!all.is_array()) throw core::Error(core::ErrorKind::internal, "the run's worker process handed back no result");
   std::vector<JobOutcome> out;
   for (const json& j : all)
     out.push_back({j["spec"], fs::path(j["out"].get<std::string>()), j["exit_code"], j["error"], j["outputs"],
@@ -135,7 +135,7 @@ int run_run(const Invocation& inv) {
   for (const std::string& n : names) roots.push_back(n.empty() ? folder.staging() : folder.staging() / n);
   const WorkerEnd end = run_in_worker(held, [&](int fd) { work(inv, specs, roots, fd); });
   if (end.signal != 0) return interrupted(end.signal, folder.dir());
-  if (!end.failure.empty()) throw std::runtime_error(end.failure + "; " + folder.dir().string() + " is left as it was");
+  if (!end.failure.empty()) throw core::Error(core::ErrorKind::internal, end.failure + "; " + folder.dir().string() + " is left as it was");
   std::vector<JobOutcome> outcomes = outcomes_of(end.output);
   std::vector<std::string> committed;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
@@ -157,7 +157,7 @@ int run_run(const Invocation& inv) {
     if (o.exit_code != 0) {
       std::cerr << "screwmesh: error: ";
       if (batch) std::cerr << o.spec << ": ";
-      std::cerr << error_reason(o.error, o.exit_code) << '\n';
+      std::cerr << core::one_line(o.error, o.exit_code) << '\n';
       if (code == 0) code = o.exit_code;
     }
     summary["jobs"].push_back(outcome_json(o));

@@ -11,7 +11,7 @@
 #include <tbb/global_control.h>
 
 #include "screwmesh/core/atomic_output.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/spec/json_io.h"
 #include "screwmesh/sweep/sweep_results.h"
 #include "screwmesh/sweep/sweep_stream.h"

@@ -38,14 +38,6 @@ struct Command {
   std::span<const Flag> flags = {};             // its boolean options
 };
 
-// The reason of an error as the contract's one line shows it: never empty, never two lines.
-inline std::string error_reason(std::string what, int code) {
-  if (what.empty()) what = code == 2 ? "bad input (no reason given)" : "failed (no reason given)";
-  for (char& c : what)
-    if (c == '\n' || c == '\r') c = ' ';
-  return what;
-}
-
 // Every subcommand, in the order --help lists them.
 std::span<const Command> commands();
 

@@ -1,5 +1,5 @@
 // The screwmesh executable: parses the command line (CLI11 lives only here), dispatches to the
-// subcommand table, and maps failures to the contract's exit codes (0 ok, 2 bad input, 1 other).
+// subcommand table, and reports a failure as one line with its exit code (core::exit_code).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -8,7 +8,7 @@
 
 #include "command.h"
 #include "screwmesh/spec/json_io.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 #ifndef SCREWMESH_VERSION
 #define SCREWMESH_VERSION "unknown"
@@ -17,7 +17,7 @@
 namespace {
 
 int fail(int code, const std::string& what) {
-  std::cerr << "screwmesh: error: " << screwmesh::cli::error_reason(what, code) << '\n';
+  std::cerr << "screwmesh: error: " << screwmesh::core::one_line(what, code) << '\n';
   return code;
 }
 
@@ -81,12 +81,11 @@ int dispatch(const std::vector<std::unique_ptr<Bound>>& bound) {
     if (b->cmd->arity == screwmesh::cli::Arity::own_arguments) b->inv.inputs = b->sub->remaining();
     try {
       return b->cmd->run(b->inv);
-    } catch (const screwmesh::core::InputError& e) {
-      return fail(2, e.what());
     } catch (const std::exception& e) {
-      return fail(1, e.what());
+      return fail(screwmesh::core::exit_code(e), e.what());
     } catch (...) {
-      return fail(1, "failed with an exception that is not a std::exception");
+      return fail(screwmesh::core::exit_code(screwmesh::core::ErrorKind::internal),
+                  "failed with an exception that is not a std::exception");
     }
   }
   return fail(1, "no subcommand");
@@ -100,7 +99,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const auto bound = bind_subcommands(app);
   if (argc > 1 && argv[1][0] != '-')
-    if (const std::string why = unknown_subcommand(argv[1]); !why.empty()) return fail(2, why);
+    if (const std::string why = unknown_subcommand(argv[1]); !why.empty())
+      return fail(screwmesh::core::exit_code(screwmesh::core::ErrorKind::bad_input), why);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(2, e.what());
+    return fail(screwmesh::core::exit_code(screwmesh::core::ErrorKind::bad_input), e.what());
   }
   return dispatch(bound);
 }

@@ -12,6 +12,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "screwmesh/core/error.h"
+
 namespace screwmesh::cli {
 
 HeldSignals::HeldSignals() {
@@ -69,12 +71,12 @@ bool is_held(const HeldSignals& held, int s) { return sigismember(&held.set(), s
 
 WorkerEnd run_in_worker(const HeldSignals& held, const std::function<void(int fd)>& work) {
   int pipe_fds[2];
-  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw core::Error(core::ErrorKind::internal, std::string("pipe: ") + std::strerror(errno));
   const int signals = ::signalfd(-1, &held.set(), SFD_CLOEXEC);
-  if (signals < 0) throw std::runtime_error(std::string("signalfd: ") + std::strerror(errno));
+  if (signals < 0) throw core::Error(core::ErrorKind::internal, std::string("signalfd: ") + std::strerror(errno));
   const pid_t parent = ::getpid();
   const pid_t child = ::fork();
-  if (child < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (child < 0) throw core::Error(core::ErrorKind::internal, std::string("fork: ") + std::strerror(errno));
   if (child == 0) {
     ::close(pipe_fds[0]);
     ::close(signals);

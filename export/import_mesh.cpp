@@ -6,7 +6,7 @@
 #include <string>
 
 #include "read_mesh_bytes.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/part.h"
 
 namespace screwmesh::export_ {

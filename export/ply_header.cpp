@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "read_text.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::export_ {
 namespace {

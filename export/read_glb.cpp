@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "gltf_accessor.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/core/part.h"
 

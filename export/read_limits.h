@@ -6,7 +6,7 @@
 #include <string>
 
 #include "screwmesh/export/import_mesh.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::export_ {
 

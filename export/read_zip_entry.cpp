@@ -4,7 +4,7 @@
 
 #include <zip.h>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::export_ {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "float_precision.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::export_ {
@@ -71,7 +71,7 @@ void StoredMesh::refuse_index(std::size_t t) const {
 }
 
 void StoredMesh::refuse(std::size_t t, const std::string& why) const {
-  throw ExportError("part '" + std::string(part_name_) + "': triangle " + std::to_string(t) + " " + why);
+  throw core::OutputError("part '" + std::string(part_name_) + "': triangle " + std::to_string(t) + " " + why);
 }
 
 }  // namespace screwmesh::export_

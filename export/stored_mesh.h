@@ -35,7 +35,7 @@ class StoredMesh {
   StoredMesh(const core::TriangleMesh& mesh, std::string_view part_name);
 
   // Triangles [begin, end) as stored, at most StoredBatch::kCapacity of them, into `batch`. A
-  // triangle that repeats an index is dropped (no surface). Throws ExportError naming the part
+  // triangle that repeats an index is dropped (no surface). Throws core::OutputError naming the part
   // and the triangle when an index is out of range, a corner is not a finite float, or the
   // stored triangle has zero area (three distinct corners: a T-junction or a doubled vertex,
   // which dropping would open).

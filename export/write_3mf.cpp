@@ -10,7 +10,7 @@
 
 #include "colour_channel.h"
 #include "content_uuid.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/part.h"
 
 namespace screwmesh::export_ {
@@ -35,7 +35,7 @@ void check(LIB3MFRESULT r, PLib3MFBase* owner, const char* what) {
   DWORD code = 0;
   LPCSTR text = nullptr;
   if (owner && lib3mf_getlasterror(owner, &code, &text) == LIB3MF_OK && text) message += std::string(": ") + text;
-  throw ExportError(message);
+  throw core::OutputError(message);
 }
 
 // The bytes a part's object is made of (name, colour, float positions, indices): its UUID's content.
@@ -62,7 +62,7 @@ void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path, c
     if (source) zip_source_free(source);
     const std::string why = zip_error_strerror(&error);
     zip_error_fini(&error);
-    throw ExportError("3MF: reading lib3mf's package: " + why);
+    throw core::OutputError("3MF: reading lib3mf's package: " + why);
   }
   int code = 0;
   zip_t* out = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
@@ -71,12 +71,12 @@ void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path, c
     zip_error_init_with_code(&error, code);
     const std::string why = zip_error_strerror(&error);
     zip_error_fini(&error);
-    throw ExportError(shown.string() + ": " + why);
+    throw core::OutputError(shown.string() + ": " + why);
   }
   auto fail = [&](const std::string& why) {
     zip_discard(out);
     zip_close(in);
-    throw ExportError(shown.string() + ": " + why);
+    throw core::OutputError(shown.string() + ": " + why);
   };
   std::vector<std::string> contents;  // libzip reads the buffers at zip_close
   const zip_int64_t n = zip_get_num_entries(in, 0);
@@ -103,7 +103,7 @@ void rezip(const std::vector<BYTE>& zipped, const std::filesystem::path& path, c
     const std::string why = zip_strerror(out);
     zip_discard(out);
     zip_close(in);
-    throw ExportError(shown.string() + ": " + why);
+    throw core::OutputError(shown.string() + ": " + why);
   }
   zip_close(in);
 }

@@ -11,7 +11,7 @@ namespace screwmesh::export_ {
 
 // Writes parts (already through remove_degenerate_triangles) to path: unit millimetre, one named
 // mesh object per part with a base material of the part's colour, one build item per object.
-// Throws ExportError naming `shown` (the final path; path may be its temporary).
+// Throws core::OutputError naming `shown` (the final path; path may be its temporary).
 void write_3mf(std::span<const core::Part> parts, const std::filesystem::path& path,
                const std::filesystem::path& shown);
 

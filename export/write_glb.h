@@ -15,7 +15,7 @@ namespace screwmesh::export_ {
 // root_name that turns the model's +Z up to glTF's +Y up (a rotation of −90° about +X: (x, y, z)
 // → (x, z, −y)), one child node, mesh and material per part; positions in metres (mm / 1000), each
 // stored once and indexed (no normals: readers compute the facets' own, so that a solid stays
-// closed as stored), the part's colour as a dielectric base colour. Bytes depend on the parts alone. Throws ExportError
+// closed as stored), the part's colour as a dielectric base colour. Bytes depend on the parts alone. Throws core::OutputError
 // on an I/O failure (messages name `shown`).
 void write_glb(std::span<const core::Part> parts, const std::string& root_name, const std::filesystem::path& file,
                const std::filesystem::path& shown);

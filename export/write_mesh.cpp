@@ -9,8 +9,9 @@
 #include <assimp/scene.h>
 
 #include "assimp_scene.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/remove_degenerate_triangles.h"
+#include "root_name.h"
 #include "staging_io_system.h"
 #include "write_3mf.h"
 #include "write_glb.h"
@@ -25,19 +26,19 @@ namespace {
 // Refuses a scene no file can name: no parts, a part without a name, two of one name, a
 // colour that is not finite.
 void check_names(std::span<const core::Part> parts, const std::filesystem::path& path) {
-  if (parts.empty()) throw ExportError(path.string() + ": no parts to write");
+  if (parts.empty()) throw core::OutputError(path.string() + ": no parts to write");
   std::set<std::string> names;
   for (const core::Part& part : parts) {
-    if (part.name.empty()) throw ExportError(path.string() + ": a part has no name");
+    if (part.name.empty()) throw core::OutputError(path.string() + ": a part has no name");
     if (!names.insert(part.name).second)
-      throw ExportError(path.string() + ": two parts are named '" + part.name + "'");
-    if (!part.color.allFinite()) throw ExportError("part '" + part.name + "': colour is not finite");
+      throw core::OutputError(path.string() + ": two parts are named '" + part.name + "'");
+    if (!part.color.allFinite()) throw core::OutputError("part '" + part.name + "': colour is not finite");
   }
 }
 
 // The parts as a file may hold them (remove_degenerate_triangles): `parts` itself when nothing is
 // to be removed (the common case: a copy of a large mesh costs more than writing its STL),
-// else cleaned copies kept in `copies`. Throws ExportError for refused geometry.
+// else cleaned copies kept in `copies`. Throws core::OutputError for refused geometry.
 std::span<const core::Part> prepared(std::span<const core::Part> parts, std::vector<core::Part>& copies) {
   bool clean = true;
   for (const core::Part& part : parts) clean = has_nothing_to_remove(part.mesh, part.name) && clean;
@@ -48,16 +49,8 @@ std::span<const core::Part> prepared(std::span<const core::Part> parts, std::vec
   }
   const std::span<const core::Part> ready = clean ? parts : std::span<const core::Part>(copies);
   for (const core::Part& part : ready)
-    if (part.mesh.empty()) throw ExportError("part '" + part.name + "': no triangle to write");
+    if (part.mesh.empty()) throw core::OutputError("part '" + part.name + "': no triangle to write");
   return ready;
-}
-
-// The root node's name: the file's stem, unless a part has it (glTF readers rename one of two
-// equal node names).
-std::string root_name(std::span<const core::Part> parts, const std::filesystem::path& path) {
-  std::string root = path.stem().string();
-  if (std::ranges::any_of(parts, [&](const core::Part& p) { return p.name == root; })) root += "-scene";
-  return root;
 }
 
 // OBJ + MTL through assimp (the only format still written by it).
@@ -67,9 +60,9 @@ void write_obj(std::span<const core::Part> parts, const std::filesystem::path& p
   Assimp::Exporter exporter;
   exporter.SetIOHandler(new StagingIOSystem(out, failure));  // the exporter owns and deletes it
   const bool exported = exporter.Export(scene.get(), "obj", path.string()) == AI_SUCCESS;
-  if (!failure.empty()) throw ExportError(failure);
+  if (!failure.empty()) throw core::OutputError(failure);
   if (!exported)
-    throw ExportError(path.string() + ": " +
+    throw core::OutputError(path.string() + ": " +
                       (*exporter.GetErrorString() ? exporter.GetErrorString() : "assimp failed without a message"));
 }
 
@@ -78,7 +71,7 @@ void write_obj(std::span<const core::Part> parts, const std::filesystem::path& p
 std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f,
                        core::AtomicOutput& out) {
   check_names(parts, path);
-  if (f == MeshFormat::step) throw ExportError(path.string() + ": STEP is written from exact solids (cad::write_step), not from a mesh");
+  if (f == MeshFormat::step) throw core::OutputError(path.string() + ": STEP is written from exact solids (cad::write_step), not from a mesh");
   // Binary STL judges each triangle as it writes it: one pass over the mesh, not two.
   if (f == MeshFormat::stl_binary) return write_stl_binary(parts, out.temporary_for(path), path);
   // One STL solid a part, named after it.
@@ -99,11 +92,7 @@ std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem:
 std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f) {
   core::AtomicOutput out;
   const std::size_t triangles = write_mesh(parts, path, f, out);
-  try {
-    out.commit();
-  } catch (const core::OutputError& e) {
-    throw ExportError(e.what());  // the export's error, as for every other failed write
-  }
+  out.commit();  // throws core::OutputError, as every other failed write
   return triangles;
 }
 

@@ -4,9 +4,8 @@
 
 #include <charconv>
 #include <fstream>
-#include <stdexcept>
 
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/write_mesh.h"
 
 namespace screwmesh::export_ {
@@ -41,7 +40,7 @@ std::string contact_bits(const geom::LinkPiece& p) {
 // One convex piece as a primitive geom (metres): a flat cylinder, a capsule, or a ball.
 std::string piece_geom(const geom::LinkPiece& p, const std::string& name) {
   const geom::ConvexPart& c = p.part;
-  if (c.keeled()) throw std::invalid_argument("mjcf: piece " + name + " has a keel, which no MuJoCo primitive holds");
+  if (c.keeled()) throw core::OutputError("mjcf: piece " + name + " has a keel, which no MuJoCo primitive holds");
   std::string g = "<geom name=\"" + name + "\" class=\"piece\" " + contact_bits(p) + " ";
   const std::string size = num(kMetresPerMm * c.radius);
   if ((c.b - c.a).norm() == 0.0) return g + "type=\"sphere\" pos=\"" + vec(c.a, kMetresPerMm) + "\" size=\"" + size + "\"/>";
@@ -50,7 +49,7 @@ std::string piece_geom(const geom::LinkPiece& p, const std::string& name) {
 }
 
 std::string inertial(const MjcfInertial& in) {
-  if (!(in.mass_kg > 0.0)) throw std::invalid_argument("mjcf: a link without mass");
+  if (!(in.mass_kg > 0.0)) throw core::OutputError("mjcf: a link without mass");
   const geom::Mat3 i = in.inertia_kg_mm2 * (kMetresPerMm * kMetresPerMm);  // kg·m²
   return "<inertial pos=\"" + vec(in.com_mm, kMetresPerMm) + "\" mass=\"" + num(in.mass_kg) + "\" fullinertia=\"" +
          num(i(0, 0)) + " " + num(i(1, 1)) + " " + num(i(2, 2)) + " " + num(i(0, 1)) + " " + num(i(0, 2)) + " " +
@@ -133,7 +132,7 @@ MjcfFiles write_mjcf(const MjcfLinkage& m, const std::filesystem::path& dir, cor
   std::ofstream f(tmp, std::ios::binary);
   f << text;
   f.close();
-  if (!f) throw ExportError(files.xml.string() + ": cannot be written");
+  if (!f) throw core::OutputError(files.xml.string() + ": cannot be written");
   return files;
 }
 

@@ -8,8 +8,9 @@
 #include <Eigen/Geometry>
 
 #include "glb_builder.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/remove_degenerate_triangles.h"
+#include "root_name.h"
 
 namespace screwmesh::export_ {
 namespace {
@@ -28,24 +29,24 @@ std::string key_of(std::size_t k, const core::Part& part) {
 // Refuses what no file can hold: no parts, unnamed or equal names, keys that do not match.
 void check_inputs(std::span<const core::Part> parts, const PartsMotion& motion, const std::filesystem::path& path) {
   const std::string where = path.string() + ": ";
-  if (parts.empty()) throw ExportError(where + "no parts to write");
+  if (parts.empty()) throw core::OutputError(where + "no parts to write");
   std::set<std::string> names;
   for (const core::Part& part : parts) {
-    if (part.name.empty()) throw ExportError(where + "a part has no name");
-    if (!names.insert(part.name).second) throw ExportError(where + "two parts are named '" + part.name + "'");
-    if (!part.color.allFinite()) throw ExportError("part '" + part.name + "': colour is not finite");
+    if (part.name.empty()) throw core::OutputError(where + "a part has no name");
+    if (!names.insert(part.name).second) throw core::OutputError(where + "two parts are named '" + part.name + "'");
+    if (!part.color.allFinite()) throw core::OutputError("part '" + part.name + "': colour is not finite");
   }
-  if (motion.times_s.empty()) throw ExportError(where + "the motion has no key");
+  if (motion.times_s.empty()) throw core::OutputError(where + "the motion has no key");
   if (motion.poses.size() != motion.times_s.size())
-    throw ExportError(where + std::to_string(motion.times_s.size()) + " key times but " +
+    throw core::OutputError(where + std::to_string(motion.times_s.size()) + " key times but " +
                       std::to_string(motion.poses.size()) + " keys of poses");
   for (std::size_t k = 0; k < motion.poses.size(); ++k) {
     if (motion.poses[k].size() != parts.size())
-      throw ExportError(where + "key " + std::to_string(k) + " has " + std::to_string(motion.poses[k].size()) +
+      throw core::OutputError(where + "key " + std::to_string(k) + " has " + std::to_string(motion.poses[k].size()) +
                         " poses for " + std::to_string(parts.size()) + " parts");
-    if (!std::isfinite(motion.times_s[k])) throw ExportError(where + "key " + std::to_string(k) + ": time is not finite");
+    if (!std::isfinite(motion.times_s[k])) throw core::OutputError(where + "key " + std::to_string(k) + ": time is not finite");
     if (k && !(float(motion.times_s[k]) > float(motion.times_s[k - 1])))
-      throw ExportError(where + "key " + std::to_string(k) + ": time does not increase (as a float)");
+      throw core::OutputError(where + "key " + std::to_string(k) + ": time does not increase (as a float)");
   }
 }
 
@@ -59,9 +60,9 @@ PartKeys part_keys(const PartsMotion& motion, std::size_t i, const core::Part& p
     const geom::RigidTransform& pose = motion.poses[k][i];
     const geom::Mat3& r = pose.rotation;
     if (!r.allFinite() || !pose.translation.allFinite())
-      throw ExportError(key_of(k, part) + ": pose is not finite");
+      throw core::OutputError(key_of(k, part) + ": pose is not finite");
     if ((r.transpose() * r - geom::Mat3::Identity()).cwiseAbs().maxCoeff() > 1e-6 || r.determinant() < 0)
-      throw ExportError(key_of(k, part) + ": pose is not a rotation");
+      throw core::OutputError(key_of(k, part) + ": pose is not a rotation");
     Eigen::Quaterniond q(r);
     q.normalize();
     if (q.dot(previous) < 0) q.coeffs() = -q.coeffs();
@@ -88,58 +89,40 @@ geom::Vec3 placement_m(std::span<const core::Part> parts, const PartsMotion& mot
   return kGlbMetresPerMillimetre * geom::Vec3(-0.5 * (lo.x() + hi.x()), -0.5 * (lo.y() + hi.y()), -lo.z());
 }
 
-// The root node's name: the file's stem, unless a part has it (readers rename one of two equal
-// node names).
-std::string root_name(std::span<const core::Part> parts, const std::filesystem::path& path) {
-  std::string root = path.stem().string();
-  if (std::ranges::any_of(parts, [&](const core::Part& p) { return p.name == root; })) root += "-scene";
-  return root;
-}
-
 std::string motion_json(std::span<const core::Part> parts, const PartsMotion& motion, const std::string& animation,
                         const std::string& root, GlbBuffers& b) {
-  std::vector<std::string> nodes, meshes, materials, samplers, channels;
+  GlbScene scene;
+  GlbJson samplers = GlbJson::array(), channels = GlbJson::array();
   std::vector<float> times;
   for (const double t : motion.times_s) times.push_back(float(t));
-  std::string children;
   // Meshes first, then the animation data: the BIN chunk holds positions and indices of every
   // part, then the times, then each part's translations and rotations.
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    materials.push_back(glb_material(parts[i]));
-    meshes.push_back("{\"name\":" + glb_quoted(parts[i].name) + ",\"primitives\":[" +
-                     glb_primitive(parts[i].mesh, int(i), b) + "]}");
+    scene.materials.push_back(glb_material(parts[i]));
+    scene.meshes.push_back({{"name", parts[i].name}, {"primitives", GlbJson::array({glb_primitive(parts[i].mesh, int(i), b)})}});
   }
   const int input = b.accessor(b.view(times.data(), 4 * times.size(), 0), kGlbFloat, times.size(), "SCALAR",
-                               ",\"min\":[" + glb_number(times.front()) + "],\"max\":[" + glb_number(times.back()) + "]");
+                               {{"min", GlbJson::array({times.front()})}, {"max", GlbJson::array({times.back()})}});
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const PartKeys keys = part_keys(motion, i, parts[i]);
     const std::size_t n = times.size(), node = i + 1;
     const int translation = b.accessor(b.view(keys.translation.data(), 12 * n, 0), kGlbFloat, n, "VEC3");
     const int rotation = b.accessor(b.view(keys.rotation.data(), 16 * n, 0), kGlbFloat, n, "VEC4");
-    nodes.push_back("{\"name\":" + glb_quoted(parts[i].name) + ",\"mesh\":" + std::to_string(i) +
-                    ",\"rotation\":" + glb_numbers(keys.rotation.front().data(), 4) +
-                    ",\"translation\":" + glb_numbers(keys.translation.front().data(), 3) + "}");
+    scene.nodes.push_back({{"name", parts[i].name},
+                           {"mesh", i},
+                           {"rotation", keys.rotation.front()},
+                           {"translation", keys.translation.front()}});
     for (const auto& [accessor, what] : {std::pair{translation, "translation"}, std::pair{rotation, "rotation"}}) {
-      channels.push_back("{\"sampler\":" + std::to_string(samplers.size()) + ",\"target\":{\"node\":" +
-                         std::to_string(node) + ",\"path\":\"" + what + "\"}}");
-      samplers.push_back("{\"input\":" + std::to_string(input) + ",\"interpolation\":\"LINEAR\",\"output\":" +
-                         std::to_string(accessor) + "}");
+      channels.push_back({{"sampler", samplers.size()}, {"target", {{"node", node}, {"path", what}}}});
+      samplers.push_back({{"input", input}, {"interpolation", "LINEAR"}, {"output", accessor}});
     }
-    if (i) children += ',';
-    children += std::to_string(node);
   }
-  // −90° about +X carries the model's +Z (up) to glTF's +Y, as write_glb's root; the translation
-  // is the placement turned likewise, (x, y, z) ↦ (x, z, −y).
-  const std::string half = glb_number(std::sqrt(0.5));
+  scene.extra["animations"] =
+      GlbJson::array({{{"name", animation}, {"channels", std::move(channels)}, {"samplers", std::move(samplers)}}});
+  // The placement turned as the root turns the model, (x, y, z) ↦ (x, z, −y).
   const geom::Vec3 s = placement_m(parts, motion);
   const float shift[3] = {float(s.x()), float(s.z()), float(-s.y())};
-  nodes.insert(nodes.begin(), "{\"name\":" + glb_quoted(root) + ",\"rotation\":[-" + half + ",0,0," + half +
-                                  "],\"translation\":" + glb_numbers(shift, 3) + ",\"children\":[" + children + "]}");
-  return "{\"asset\":{\"version\":\"2.0\",\"generator\":\"screwmesh\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
-         "\"nodes\":" + GlbBuffers::list(nodes) + ",\"meshes\":" + GlbBuffers::list(meshes) +
-         ",\"materials\":" + GlbBuffers::list(materials) + ",\"animations\":[{\"name\":" + glb_quoted(animation) +
-         ",\"channels\":" + GlbBuffers::list(channels) + ",\"samplers\":" + GlbBuffers::list(samplers) + "}]," +
-         b.json_members() + "}";
+  return glb_dump(glb_document(root, shift, scene, b));
 }
 
 }  // namespace
@@ -157,7 +140,7 @@ std::size_t write_motion_glb(std::span<const core::Part> parts, const PartsMotio
   const std::span<const core::Part> ready = clean ? parts : std::span<const core::Part>(copies);
   std::size_t triangles = 0;
   for (const core::Part& part : ready) {
-    if (part.mesh.empty()) throw ExportError("part '" + part.name + "': no triangle to write");
+    if (part.mesh.empty()) throw core::OutputError("part '" + part.name + "': no triangle to write");
     triangles += part.mesh.triangle_count();
   }
   GlbBuffers b;

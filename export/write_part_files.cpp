@@ -5,7 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/write_mesh.h"
 #include "screwmesh/core/part.h"
 
@@ -32,7 +32,7 @@ std::vector<WrittenFile> write_part_files(std::span<const core::Part> parts, con
   for (const MeshFormat f : formats)
     for (const core::Part& part : parts) {
       const std::string file = file_name(part.name, f);
-      if (!names.insert(file).second) throw ExportError((dir / file).string() + ": two outputs share this name");
+      if (!names.insert(file).second) throw core::OutputError((dir / file).string() + ": two outputs share this name");
       jobs.push_back({&part, {dir / file, part.name, f, 0}});
     }
   // Every file on its own: in parallel, each to its own temporary; the list keeps its order.

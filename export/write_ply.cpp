@@ -11,7 +11,7 @@
 
 #include "colour_channel.h"
 #include "float_precision.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/core/part.h"
 
@@ -38,7 +38,7 @@ std::string header(std::size_t vertices, std::size_t faces) {
 void write_ply(std::span<const core::Part> parts, const std::filesystem::path& file, const std::filesystem::path& shown) {
   std::size_t nv = 0, nt = 0;
   for (const core::Part& p : parts) nv += p.mesh.vertices.size(), nt += p.mesh.triangles.size();
-  if (nv > 0xFFFFFFFFu) throw ExportError(shown.string() + ": too many vertices for 32-bit indices");
+  if (nv > 0xFFFFFFFFu) throw core::OutputError(shown.string() + ": too many vertices for 32-bit indices");
   std::string bytes = header(nv, nt);
   bytes.reserve(bytes.size() + 15 * nv + 13 * nt);
   for (const core::Part& p : parts) {
@@ -58,8 +58,8 @@ void write_ply(std::span<const core::Part> parts, const std::filesystem::path& f
   }
   std::unique_ptr<std::FILE, decltype(&std::fclose)> out(std::fopen(file.c_str(), "wb"), &std::fclose);
   if (!out || std::fwrite(bytes.data(), 1, bytes.size(), out.get()) != bytes.size())
-    throw ExportError(shown.string() + ": " + std::strerror(errno));
-  if (std::fclose(out.release()) != 0) throw ExportError(shown.string() + ": " + std::strerror(errno));
+    throw core::OutputError(shown.string() + ": " + std::strerror(errno));
+  if (std::fclose(out.release()) != 0) throw core::OutputError(shown.string() + ": " + std::strerror(errno));
 }
 
 }  // namespace screwmesh::export_

@@ -14,7 +14,7 @@ namespace screwmesh::export_ {
 // Writes the union of parts (through remove_degenerate_triangles, names checked) to `file` as
 // binary little-endian PLY: per vertex x, y, z (float, mm) and red, green, blue (uchar, the
 // part's colour), per face a list of three uint indices, in the parts' own vertex and triangle
-// order; no normals (readers compute them from the shared vertices). Throws ExportError on an
+// order; no normals (readers compute them from the shared vertices). Throws core::OutputError on an
 // I/O failure (messages name `shown`).
 void write_ply(std::span<const core::Part> parts, const std::filesystem::path& file, const std::filesystem::path& shown);
 

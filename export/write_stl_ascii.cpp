@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "stored_mesh.h"
 #include "screwmesh/core/part.h"
 
@@ -51,11 +51,11 @@ void put_facets(const StoredBatch& b, std::string& out) {
 std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::filesystem::path& file,
                             const std::filesystem::path& shown) {
   std::unique_ptr<std::FILE, decltype(&std::fclose)> out(std::fopen(file.c_str(), "wb"), &std::fclose);
-  if (!out) throw ExportError(shown.string() + ": " + std::strerror(errno));
+  if (!out) throw core::OutputError(shown.string() + ": " + std::strerror(errno));
   std::string text;
   const auto flush = [&] {
     if (std::fwrite(text.data(), 1, text.size(), out.get()) != text.size())
-      throw ExportError(shown.string() + ": " + std::strerror(errno));
+      throw core::OutputError(shown.string() + ": " + std::strerror(errno));
     text.clear();
   };
   std::size_t facets = 0;
@@ -69,11 +69,11 @@ std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::filesy
       facets += batch.size;
       if (text.size() > (1u << 20)) flush();
     });
-    if (facets == before) throw ExportError("part '" + part.name + "': no triangle to write");
+    if (facets == before) throw core::OutputError("part '" + part.name + "': no triangle to write");
     text += "endsolid " + solid + "\n";
   }
   flush();
-  if (std::fclose(out.release()) != 0) throw ExportError(shown.string() + ": " + std::strerror(errno));
+  if (std::fclose(out.release()) != 0) throw core::OutputError(shown.string() + ": " + std::strerror(errno));
   return facets;
 }
 

@@ -14,7 +14,7 @@ namespace screwmesh::export_ {
 // named after it (whitespace replaced by '_', so that a reader takes it whole), lengths in
 // millimetres, every number in the shortest form that reads back to the stored float. Triangles
 // are judged as for binary STL (StoredMesh): one repeating an index is dropped, one no file can
-// hold throws ExportError, as does an I/O failure (messages name `shown`). Returns the facets
+// hold throws core::OutputError, as does an I/O failure (messages name `shown`). Returns the facets
 // written.
 std::size_t write_stl_ascii(std::span<const core::Part> parts, const std::filesystem::path& file,
                             const std::filesystem::path& shown);

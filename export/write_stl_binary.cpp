@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "stored_mesh.h"
 #include "screwmesh/core/part.h"
 
@@ -30,7 +30,7 @@ static_assert(kChunkFacets >= StoredBatch::kCapacity);
 using File = std::unique_ptr<std::FILE, decltype(&std::fclose)>;
 
 [[noreturn]] void fail(const std::filesystem::path& shown, int error) {
-  throw ExportError(shown.string() + ": " + std::strerror(error));
+  throw core::OutputError(shown.string() + ": " + std::strerror(error));
 }
 
 // The header: any text but one starting with "solid", which readers take for ASCII STL.
@@ -74,7 +74,7 @@ std::size_t write_stl_binary(std::span<const core::Part> parts, const std::files
   std::size_t triangles = 0;
   for (const core::Part& p : parts) triangles += p.mesh.triangle_count();
   if (triangles > std::numeric_limits<std::uint32_t>::max())
-    throw ExportError(shown.string() + ": " + std::to_string(triangles) + " facets do not fit a binary STL");
+    throw core::OutputError(shown.string() + ": " + std::to_string(triangles) + " facets do not fit a binary STL");
 
   File out(std::fopen(file.c_str(), "wb"), &std::fclose);
   if (!out) fail(shown, errno);
@@ -97,7 +97,7 @@ std::size_t write_stl_binary(std::span<const core::Part> parts, const std::files
       in_chunk += batch.size;
       facets += batch.size;
     });
-    if (facets == before) throw ExportError("part '" + part.name + "': no triangle to write");
+    if (facets == before) throw core::OutputError("part '" + part.name + "': no triangle to write");
   }
   flush();
   if (facets != count) {

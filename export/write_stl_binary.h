@@ -16,7 +16,7 @@ namespace screwmesh::export_ {
 // Writes the union of parts (names already checked) to `file` as one binary STL, lengths in
 // millimetres, little-endian: per facet the normal of its corners as stored, the corners (float),
 // attribute 0. Each triangle is judged as it is written (StoredMesh): one repeating an index
-// is dropped, one no file can hold throws ExportError, as does a part left without a facet, more
+// is dropped, one no file can hold throws core::OutputError, as does a part left without a facet, more
 // than 2^32 − 1 facets, or an I/O failure; the caller removes `file` then (AtomicOutput).
 // Messages name `shown`, the final path. Returns the number of facets written.
 std::size_t write_stl_binary(std::span<const core::Part> parts, const std::filesystem::path& file,

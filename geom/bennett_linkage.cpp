@@ -4,7 +4,7 @@
 
 #include "screwmesh/geom/bennett_tetrahedron.h"
 #include "screwmesh/geom/common_normal.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 
 namespace screwmesh::geom {

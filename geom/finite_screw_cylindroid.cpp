@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 
 namespace screwmesh::geom {

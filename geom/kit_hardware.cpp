@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 
 namespace screwmesh::geom {

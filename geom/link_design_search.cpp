@@ -5,14 +5,14 @@
 #include <cmath>
 #include <functional>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/geom/common_normal.h"
 
 namespace screwmesh::geom {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
 
 double wrapped(double theta) { return theta - 2 * M_PI * std::floor(theta / (2 * M_PI)); }
 
@@ -32,7 +32,8 @@ std::vector<Variable> variables(double r, double span) {
   }
   for (int i = 0; i < 4; ++i) {
     v.push_back({[i](LinkDesign& d, double x) { d.route[i].reach = x; }, {0, 1.5 * r, 2 * r, 2.5 * r, 3 * r}});
-    const std::vector<double> turns{-90 * kDeg, -60 * kDeg, -30 * kDeg, 0, 30 * kDeg, 60 * kDeg, 90 * kDeg};
+    constexpr double deg = core::kRadiansPerDegree;
+    const std::vector<double> turns{-90 * deg, -60 * deg, -30 * deg, 0, 30 * deg, 60 * deg, 90 * deg};
     v.push_back({[i](LinkDesign& d, double x) { d.route[i].turn_start = x; }, turns});
     v.push_back({[i](LinkDesign& d, double x) { d.route[i].turn_end = x; }, turns});
     const std::vector<double> lifts{0, 0.5 * r, r, 1.5 * r, 2 * r, 3 * r};
@@ -93,7 +94,7 @@ class Search {
     // The flat poses (θ1 = 0, π) are where bars line up with the other joints (docs/link_design.md).
     for (const double flat : {0.0, M_PI})
       for (const double d : {0.0, 0.5, -0.5, 1.5, -1.5, 4.0, -4.0, 10.0, -10.0})
-        theta.push_back(wrapped(flat + d * kDeg - linkage.reference_angle));
+        theta.push_back(wrapped(flat + d * core::kRadiansPerDegree - linkage.reference_angle));
     for (const double t : theta) {
       const auto axes = linkage.at(linkage.reference_angle + t).axes;
       std::array<RigidTransform, 4> m;
@@ -211,7 +212,7 @@ std::string flat_pose_cause(const BennettLinkage& l, const LinkSizes& z, double 
       const double d = std::abs(common_normal(axes[k], axes[k + 2], 1e-9).angle.du);
       const double room = 2 * z.boss_radius + gap;
       if (d < room)
-        why += (why.empty() ? "" : "; ") + std::string("at the flat pose θ1 = ") + core::short_number(flat / kDeg) +
+        why += (why.empty() ? "" : "; ") + std::string("at the flat pose θ1 = ") + core::short_number(flat * core::kDegreesPerRadian) +
                " deg joint axes " + std::to_string(k + 1) + " and " + std::to_string(k + 3) + " pass within " +
                core::short_number(d) + " mm, less than two bosses need side by side (" + core::short_number(room) + " mm)";
     }
@@ -224,7 +225,7 @@ std::string reason_of(const LinkClearance& c) {
   for (std::size_t k = 0; k < c.blocking_links.size(); ++k) {
     why += (k ? "; " : "") + std::string("links ") + std::to_string(c.blocking_links[k][0] + 1) + " and " +
            std::to_string(c.blocking_links[k][1] + 1) + " come nearer than the clearance at " +
-           core::short_number(c.blocking_theta[k] / kDeg) + " deg";
+           core::short_number(c.blocking_theta[k] * core::kDegreesPerRadian) + " deg";
   }
   return why;
 }

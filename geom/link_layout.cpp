@@ -5,7 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/geom/common_normal.h"
 #include "screwmesh/geom/keel.h"
@@ -207,7 +208,7 @@ void feed_keel(LinkLayout& l, int i) {
     const Vec3 d = path[k + 1] - path[k];
     for (double s = 0; s <= 1.0; s += 0.01) {
       const Vec3 x = path[k] + s * d, to = x - apex;
-      if (to.dot(down) >= below && to.dot(down) >= std::cos(44.0 * M_PI / 180) * to.norm()) {
+      if (to.dot(down) >= below && to.dot(down) >= std::cos(44.0 * core::kRadiansPerDegree) * to.norm()) {
         upper->part.keel[1] = x - c;
         upper->part.keel_tip = true;
         return;

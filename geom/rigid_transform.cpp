@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/geom/quaternion.h"
 

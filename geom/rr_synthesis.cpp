@@ -5,7 +5,7 @@
 
 #include "screwmesh/geom/common_normal.h"
 #include "screwmesh/geom/dyad_polish.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/geom/three_pose_motion.h"
 

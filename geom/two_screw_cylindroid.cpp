@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 
 namespace screwmesh::geom {

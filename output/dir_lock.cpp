@@ -10,7 +10,7 @@
 #include <string>
 #include <system_error>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::output {
 

@@ -5,6 +5,8 @@
 #include <system_error>
 #include <vector>
 
+#include "screwmesh/core/error.h"
+
 namespace screwmesh::output {
 
 namespace fs = std::filesystem;
@@ -19,7 +21,7 @@ struct Left {
 void remove_tree(const fs::path& p) {
   std::error_code ec;
   fs::remove_all(p, ec);
-  if (ec) throw std::runtime_error(p.string() + ": cannot remove what a killed run left (" + ec.message() + ")");
+  if (ec) throw core::OutputError(p.string() + ": cannot remove what a killed run left (" + ec.message() + ")");
 }
 
 // Moves every entry of `from` into dir, except where dir has one of that name already.
@@ -31,7 +33,7 @@ void move_back(const fs::path& from, const fs::path& dir) {
     std::error_code ec;
     if (fs::exists(fs::symlink_status(to))) continue;
     fs::rename(entry, to, ec);
-    if (ec) throw std::runtime_error(to.string() + ": cannot restore what a killed run moved (" + ec.message() + ")");
+    if (ec) throw core::OutputError(to.string() + ": cannot restore what a killed run moved (" + ec.message() + ")");
   }
 }
 

@@ -9,7 +9,7 @@
 #include <system_error>
 
 #include "screwmesh/output/earlier_output.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::output {
 
@@ -94,7 +94,7 @@ void OutputFolder::move(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   if (++moved_ == fail_at_) ec = std::make_error_code(std::errc::io_error);
   else fs::rename(from, to, ec);
-  if (ec) throw std::runtime_error(to.string() + ": cannot move the output into place (" + ec.message() + ")");
+  if (ec) throw core::OutputError(to.string() + ": cannot move the output into place (" + ec.message() + ")");
   moves_.push_back({from, to});
 }
 
@@ -104,7 +104,7 @@ void OutputFolder::roll_back() {
     if (it->from.empty()) fs::remove(it->to, ec);  // a folder the commit made
     else fs::rename(it->to, it->from, ec);
     if (ec)  // left as a killed run leaves it: the next run on DIR finishes the undoing
-      throw std::runtime_error(dir_.string() + ": cannot undo the commit (" + ec.message() + ")");
+      throw core::OutputError(dir_.string() + ": cannot undo the commit (" + ec.message() + ")");
   }
   moves_.clear();
 }

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "screwmesh/core/atomic_output.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/output/manifest_json.h"
 #include "screwmesh/output/write_report.h"
 #include "screwmesh/output/write_text.h"
@@ -46,12 +46,8 @@ JobOutcome run_job(const std::string& spec_path, const fs::path& out_dir, const 
   JobOutcome o;
   try {
     o = run_spec_json(spec::read_json_input(spec_path), spec_path, out_dir, progress);
-  } catch (const core::InputError& e) {
-    o = {spec_path, out_dir, 2, e.what(), 0, 0};
-  } catch (const pipeline::InvalidMeshError& e) {
-    o = {spec_path, out_dir, 3, e.what(), 0, 0};
   } catch (const std::exception& e) {
-    o = {spec_path, out_dir, 1, e.what(), 0, 0};
+    o = {spec_path, out_dir, core::exit_code(e), e.what(), 0, 0};
   }
   if (progress) progress(1.0);
   return o;

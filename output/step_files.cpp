@@ -1,7 +1,7 @@
 #include "step_files.h"
 
 #include "screwmesh/cad/step_writer.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/write_part_files.h"
 
 namespace screwmesh::output {

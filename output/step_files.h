@@ -9,7 +9,7 @@
 namespace screwmesh::output {
 
 // DIR/NAME.step for every part and the assembly: one named solid per part, as placed in the mesh
-// files. Staged in `out`. Throws cad::CadError.
+// files. Staged in `out`. Throws core::Error (internal).
 std::vector<MeshOutput> step_stage(const pipeline::Model& model, const std::filesystem::path& root, core::AtomicOutput& out);
 
 }  // namespace screwmesh::output

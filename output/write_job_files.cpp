@@ -5,7 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/write_mesh.h"
 #include "screwmesh/export/write_mjcf.h"
 #include "screwmesh/export/write_motion_glb.h"
@@ -47,7 +47,7 @@ void require_valid(const pipeline::Model& model) {
   std::vector<std::string> why(all.size());
   tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) { why[i] = invalidity(*all[i]); });
   for (const std::string& w : why)
-    if (!w.empty()) throw pipeline::InvalidMeshError(w);
+    if (!w.empty()) throw core::InvalidMeshError(w);
 }
 
 // motion.glb's pace: the input joint turns 60° a second, a full turn in 6 s.

@@ -3,7 +3,4 @@
 find_package(TBB REQUIRED)  # the model's stages run side by side
 screwmesh_module(pipeline)
 target_link_libraries(screwmesh_pipeline PUBLIC screwmesh_geom screwmesh_mesh screwmesh_export screwmesh_raytrace
-  screwmesh_cad PRIVATE TBB::tbb)
-if(TARGET screwmesh_figures)
-  target_link_libraries(screwmesh_pipeline PUBLIC screwmesh_figures)
-endif()
+  screwmesh_cad screwmesh_figures PRIVATE TBB::tbb)

@@ -26,8 +26,8 @@ Model build_model(const Task& task, const ModelOptions& options) {
   // The task's stage makes the task's solids; the print stage makes the print solids after it,
   // from the links' motion (so the links are made whenever the print is asked for).
   ModelOptions stage = options;
-  std::erase_if(stage.solids, [](const std::string& s) { return is_print_solid(s); });
-  stage.links_shown = options.links_shown || std::count(options.solids.begin(), options.solids.end(), "print") > 0;
+  std::erase_if(stage.solids, is_print_solid);
+  stage.links_shown = options.links_shown || has_solid(options.solids, Solid::print);
   Model m = std::visit(
       [&](const auto& t) {
         using T = std::decay_t<decltype(t)>;

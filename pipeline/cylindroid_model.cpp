@@ -28,19 +28,19 @@ namespace presets = figures::presets;
 
 // The solids of a ruled surface about its nodal line, as the options ask for them.
 void add_surface_solids(const ModelOptions& options, const mesh::RuledSurface& s, const geom::Line& nodal, Model& m) {
-  for (const std::string& solid : options.solids) {
-    if (solid == "cylindroid") {
+  for (const Solid solid : options.solids) {
+    if (solid == Solid::cylindroid) {
       mesh::SolidOptions o;
       o.thickness = options.thickness_mm;
       o.chordal_error = options.chordal_error_mm;
       m.parts.push_back({"cylindroid", mesh::conoid_solid(s, nodal, o), kPalette.surface});
-    } else if (solid == "cylindroid-strings") {
+    } else if (solid == Solid::cylindroid_strings) {
       mesh::StringModelOptions o;
       o.rod_radius = std::max(0.5 * options.thickness_mm, 0.4);
       o.chordal_error = options.chordal_error_mm;
       m.parts.push_back({"cylindroid-strings", mesh::conoid_string_model(s, nodal, o), kPalette.strings});
     } else {
-      throw core::InputError("solids", "\"" + solid + "\" needs a three-position task");
+      throw core::InputError("solids", "\"" + std::string(solid_name(solid)) + "\" needs a three-position task");
     }
   }
 }

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/figures/figure_palette.h"
 #include "screwmesh/geom/keel.h"
@@ -104,7 +105,7 @@ KitModel attempt(const geom::BennettLinkage& linkage, const geom::LinkSizes& bol
   r.bill_of_materials = bill_of_materials(h, 2.0 * bolted.boss_width);
   geom::LinkDesignResult found = certified(linkage, bolted, design, flipped, options.clearance_mm);
   r.full_turn = found.clearance.full_turn;
-  for (const auto& f : found.clearance.free_ranges) r.collision_free_ranges_deg.push_back({f[0] * 180 / M_PI, f[1] * 180 / M_PI});
+  for (const auto& f : found.clearance.free_ranges) r.collision_free_ranges_deg.push_back({f[0] * core::kDegreesPerRadian, f[1] * core::kDegreesPerRadian});
   r.min_clearance_mm = found.clearance.least.gap;
   r.designs_tried = found.designs_tried;
   if (!r.full_turn) {

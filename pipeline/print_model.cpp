@@ -9,7 +9,7 @@
 
 #include "step_parts.h"
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/figures/figure_palette.h"
 #include "screwmesh/mesh/bed_placement.h"
@@ -22,8 +22,6 @@
 namespace screwmesh::pipeline {
 namespace {
 
-constexpr const char* kPrint = "print";
-constexpr const char* kCoupon = "clearance-coupon";
 constexpr int kKeysTried = 8;     // poses of the motion compared for the print
 constexpr double kRowGap = 10.0;  // between neighbouring parts on the bed (mm)
 const figures::FigurePalette kPalette;
@@ -105,34 +103,31 @@ PrintReport print_report(const std::array<core::TriangleMesh, 4>& links) {
   return r;
 }
 
-bool makes(const Task& task, std::string_view solid) {
-  const auto& solids = kind_of(task).solids;
-  return std::find(solids.begin(), solids.end(), solid) != solids.end();
-}
+bool makes(const Task& task, Solid solid) { return has_solid(kind_of(task).solids, solid); }
 
 }  // namespace
 
-bool is_print_solid(std::string_view solid) { return solid == kPrint || solid == kCoupon; }
+bool is_print_solid(Solid solid) { return solid == Solid::print || solid == Solid::clearance_coupon; }
 
 void add_print_parts(Model& m, const Task& task, const ModelOptions& options) {
-  for (const std::string& solid : options.solids) {
-    if (solid == kPrint) {
-      if (!makes(task, kPrint)) throw core::InputError("solids", "\"print\" needs a three-position task");
+  for (const Solid solid : options.solids) {
+    if (solid == Solid::print) {
+      if (!makes(task, Solid::print)) throw core::InputError("solids", "\"print\" needs a three-position task");
       if (!m.motion) throw core::InputError("solids", "\"print\": the links collide at every pose");
       const PrintLayout print = print_of(*m.motion);
       m.report.print = print_report(print.links);
       if (m.report.print->refusal.empty()) {  // written, in every format, or in none
-        m.parts.push_back({kPrint, joined(print.links), kPalette.links[1]});
-        m.exact[kPrint] = exact_print(*m.motion, print.moves);
+        m.parts.push_back({"print", joined(print.links), kPalette.links[1]});
+        m.exact["print"] = exact_print(*m.motion, print.moves);
       }
-    } else if (solid == kCoupon) {
+    } else if (solid == Solid::clearance_coupon) {
       // The coupon calibrates the radial clearance of the joints the links have: their axial gap.
       mesh::ClearanceCouponOptions o;
       o.chordal_error = options.chordal_error_mm;
       o.axial_gap = options.axial_clearance_mm;
       mesh::ClearanceCoupon coupon = mesh::clearance_coupon(o);
-      m.parts.push_back({kCoupon, std::move(coupon.mesh), kPalette.links[3]});
-      m.exact[kCoupon] = exact_coupon(coupon.joints);
+      m.parts.push_back({"clearance-coupon", std::move(coupon.mesh), kPalette.links[3]});
+      m.exact["clearance-coupon"] = exact_coupon(coupon.joints);
     }
   }
 }

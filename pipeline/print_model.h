@@ -1,15 +1,14 @@
 #pragma once
 // Internal: the print stage of build_model — the solids "print" and "clearance-coupon", and the
 // placement of every part on the printer's bed.
-#include <string_view>
 #include <vector>
 
 #include "screwmesh/pipeline/build_model.h"
 
 namespace screwmesh::pipeline {
 
-// Whether the print stage, not the task's stage, makes the solid named solid.
-bool is_print_solid(std::string_view solid);
+// Whether the print stage, not the task's stage, makes the solid.
+bool is_print_solid(Solid solid);
 
 // Adds the print solids that options.solids names, in its order, to m.parts, each already on the
 // bed: "print", the links assembled at the key of m.motion and on the face that need the least

@@ -4,17 +4,18 @@
 #include <map>
 
 #include "screwmesh/cad/step_writer.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/link_solid.h"
 
 namespace screwmesh::pipeline {
 namespace {
 
 // Why a solid has no exact B-rep, or "" when it has one.
-std::string inexact(const std::string& solid) {
-  for (const char* exact : {"links", "assembly", "print", "tetrahedron", "clearance-coupon", "kit", "mjcf"})  // mjcf writes no part file
+std::string inexact(Solid solid) {
+  using enum Solid;
+  for (const Solid exact : {links, assembly, print, tetrahedron, clearance_coupon, kit, mjcf})  // mjcf writes no part file
     if (solid == exact) return "";
-  if (solid == "cylindroid" || solid == "cylindroid-strings")
+  if (solid == cylindroid || solid == cylindroid_strings)
     return "its surface (Ramahi-Tokad eq. 38) is no plane, cylinder or cone, and no B-spline of it is made";
   return "its exact B-rep is not built yet (links, assembly, print, tetrahedron, clearance-coupon and kit have one)";
 }
@@ -23,9 +24,9 @@ std::string inexact(const std::string& solid) {
 
 void refuse_inexact_solids(const Job& job) {
   if (std::find(job.formats.begin(), job.formats.end(), export_::MeshFormat::step) == job.formats.end()) return;
-  for (const std::string& solid : job.model.solids)
+  for (const Solid solid : job.model.solids)
     if (const std::string why = inexact(solid); !why.empty())
-      throw core::InputError("formats", "\"step\" cannot write solid \"" + solid + "\": " + why);
+      throw core::InputError("formats", "\"step\" cannot write solid \"" + std::string(solid_name(solid)) + "\": " + why);
 }
 
 void add_exact_links(Model& m, const mesh::BennettLinkParts& links, const std::array<geom::Line, 4>& assembled_axes) {

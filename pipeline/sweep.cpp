@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/line.h"
 #include "screwmesh/pipeline/job.h"
 
@@ -10,7 +11,6 @@ namespace screwmesh::pipeline {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 // SplitMix64 (Steele, Lea and Flood 2014): a stream fixed by its seed on every platform, unlike
 // the standard distributions, whose algorithms the library chooses.
@@ -46,10 +46,10 @@ std::optional<SweepWhat> find_sweep_what(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<std::string> sweep_solids(SweepWhat what) {
+std::vector<Solid> sweep_solids(SweepWhat what) {
   if (what == SweepWhat::synth) return {};
-  if (what == SweepWhat::design) return {"assembly"};
-  return {"assembly", "print"};
+  if (what == SweepWhat::design) return {Solid::assembly};
+  return {Solid::assembly, Solid::print};
 }
 
 bool in_shard(std::string_view id, SweepShard s) {
@@ -66,7 +66,7 @@ SweepOutcome sweep_task(const Task& task, ModelOptions options, SweepWhat what) 
     out.synthesis = *m.report.synthesis;
     out.assembly = std::move(m.report.assembly);
     out.print = std::move(m.report.print);
-  } catch (const InvalidMeshError& e) {
+  } catch (const core::InvalidMeshError& e) {
     // No design of the links is free at any angle: the task has a linkage, not a print.
     options.solids.clear();
     out.synthesis = *build_model(task, options).report.synthesis;
@@ -91,13 +91,13 @@ RandomSweepTask random_sweep_task(std::uint64_t seed, std::uint64_t index) {
   const double slide12 = r.uniform(0.2, 1.0);
   t.angle13_deg = r.uniform(20.0, 160.0);
   const double slide13 = r.uniform(0.2, 1.0);
-  const double tilt = r.uniform(20.0, 70.0) * kDeg, azimuth = r.uniform(0.0, 360.0) * kDeg;
-  const double distance = r.uniform(0.2, 1.5), bearing = r.uniform(0.0, 360.0) * kDeg;
+  const double tilt = r.uniform(20.0, 70.0) * core::kRadiansPerDegree, azimuth = r.uniform(0.0, 360.0) * core::kRadiansPerDegree;
+  const double distance = r.uniform(0.2, 1.5), bearing = r.uniform(0.0, 360.0) * core::kRadiansPerDegree;
   const geom::Vec3 direction{std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), std::cos(tilt)};
   const geom::Vec3 point{distance * std::cos(bearing), distance * std::sin(bearing), 0.0};
   t.task.s12 = geom::FiniteScrew::from_axis(geom::Line::from_point_direction(geom::Vec3::Zero(), geom::Vec3::UnitZ()),
-                                            t.angle12_deg * kDeg, slide12);
-  t.task.s13 = geom::FiniteScrew::from_axis(geom::Line::from_point_direction(point, direction), t.angle13_deg * kDeg,
+                                            t.angle12_deg * core::kRadiansPerDegree, slide12);
+  t.task.s13 = geom::FiniteScrew::from_axis(geom::Line::from_point_direction(point, direction), t.angle13_deg * core::kRadiansPerDegree,
                                             slide13);
   return t;
 }

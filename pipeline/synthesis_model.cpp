@@ -9,7 +9,7 @@
 #include "kit_model.h"
 #include "mjcf_model.h"
 #include "model_stages.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/core/short_number.h"
 #include "screwmesh/geom/link_design_search.h"
@@ -35,7 +35,7 @@ const figures::FigurePalette kPalette;  // the parts' colours, as the figures sh
 
 geom::Line scaled(const geom::Line& l, double k) { return {l.direction, k * l.moment}; }
 
-bool wants(const ModelOptions& o, const char* solid) { return std::count(o.solids.begin(), o.solids.end(), solid) > 0; }
+bool wants(const ModelOptions& o, Solid solid) { return has_solid(o.solids, solid); }
 
 std::vector<core::Part> link_parts(const std::array<core::TriangleMesh, 4>& links) {
   std::vector<core::Part> out;
@@ -211,23 +211,23 @@ void add_solids(Model& m, const ModelOptions& options, const geom::BennettPose& 
                 const core::TriangleMesh& cylindroid_solid, const mesh::BennettLinkParts& links,
                 const std::array<core::TriangleMesh, 4>& posed) {
   const double rod = std::max(0.012 * size, 0.6);
-  for (const std::string& solid : options.solids) {
-    if (solid == "cylindroid") {
+  for (const Solid solid : options.solids) {
+    if (solid == Solid::cylindroid) {
       m.parts.push_back({"cylindroid", cylindroid_solid, kPalette.surface});
-    } else if (solid == "tetrahedron") {
+    } else if (solid == Solid::tetrahedron) {
       m.parts.push_back({"tetrahedron", mesh::tetrahedron_solid(pose.feet), kPalette.tetrahedron});
       m.exact["tetrahedron"] = {{"tetrahedron", exact_polyhedron(m.parts.back().mesh)}};
-    } else if (solid == "tetrahedron-frame") {
+    } else if (solid == Solid::tetrahedron_frame) {
       m.parts.push_back({"tetrahedron-frame", mesh::tetrahedron_frame(pose.feet, rod, options.chordal_error_mm),
                          kPalette.tetrahedron});
-    } else if (solid == "links") {
+    } else if (solid == Solid::links) {
       for (auto& p : link_parts(links.links)) m.parts.push_back(std::move(p));
-    } else if (solid == "assembly") {
+    } else if (solid == Solid::assembly) {
       m.assembly = link_parts(posed);
-    } else if (solid == "kit" || solid == "mjcf") {
+    } else if (solid == Solid::kit || solid == Solid::mjcf) {
       // made beside the links' design (kit_model), and from the links (mjcf_model)
     } else {
-      throw core::InputError("solids", "\"" + solid + "\" needs a cylindroid task");
+      throw core::InputError("solids", "\"" + std::string(solid_name(solid)) + "\" needs a cylindroid task");
     }
   }
 }
@@ -242,8 +242,8 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
   const geom::BennettPose pose = l.linkage.at(l.linkage.reference_angle);
   const mesh::RuledSurface surface = cylindroid_of(syn.cylindroid, l.scale, 1.5 * l.size);
 
-  const bool want_links = wants(options, "links") || wants(options, "assembly") || options.links_shown ||
-                          wants(options, "print") || wants(options, "kit") || wants(options, "mjcf");
+  const bool want_links = wants(options, Solid::links) || wants(options, Solid::assembly) || options.links_shown ||
+                          wants(options, Solid::print) || wants(options, Solid::kit) || wants(options, Solid::mjcf);
   mesh::BennettLinkParts links;
   AssemblyReport sweep;
   core::TriangleMesh cylindroid_solid;
@@ -261,7 +261,7 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
         const geom::LinkDesignResult found = geom::search_link_design(l.linkage, sizes, search);
         links = mesh::bennett_link_parts(found.layout, options.chordal_error_mm);
         sweep = clearance_report(found);
-        if (wants(options, "kit")) {
+        if (wants(options, Solid::kit)) {
           KitModel kit = kit_model(l.linkage, sizes, found.design, options);
           m.report.kit = std::move(kit.report);
           m.placed = std::move(kit.parts);
@@ -269,7 +269,7 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
         }
       },
       [&] {
-        if (!wants(options, "cylindroid")) return;
+        if (!wants(options, Solid::cylindroid)) return;
         mesh::SolidOptions o;
         o.thickness = options.thickness_mm;
         o.chordal_error = options.chordal_error_mm;
@@ -279,28 +279,28 @@ Model synthesis_model(const geom::RRSynthesis& syn, const ModelOptions& options)
                                                                   : options.assembly_angle_deg;
   // Never an assembly or print whose links interpenetrate: at the chosen angle the certificate
   // must hold (or, at an angle it leaves out, the meshes must at least clear).
-  if (wants(options, "assembly") || wants(options, "print")) {
+  if (wants(options, Solid::assembly) || wants(options, Solid::print)) {
     if (sweep.collision_free_ranges_deg.empty())
-      throw InvalidMeshError("assembly: no design of the links turns free of collisions (" + sweep.why_not_full_turn + ")");
+      throw core::InvalidMeshError("assembly: no design of the links turns free of collisions (" + sweep.why_not_full_turn + ")");
     bool inside = sweep.full_turn;
     for (const auto& r : sweep.collision_free_ranges_deg)
       for (const double turn : {-360.0, 0.0, 360.0}) inside |= angle_deg + turn >= r[0] && angle_deg + turn <= r[1];
     if (!inside) {
       const std::string hits = colliding_at(links, l.linkage, angle_deg * core::kRadiansPerDegree);
       if (!hits.empty())
-        throw InvalidMeshError("assembly_angle_deg: at " + core::short_number(angle_deg) + " deg " + hits + " interpenetrate");
+        throw core::InvalidMeshError("assembly_angle_deg: at " + core::short_number(angle_deg) + " deg " + hits + " interpenetrate");
     }
   }
   const geom::BennettPose assembled = l.linkage.at(l.linkage.reference_angle + angle_deg * core::kRadiansPerDegree);
   const auto posed = want_links ? mesh::posed_links(links, assembled.axes) : std::array<core::TriangleMesh, 4>{};
   add_solids(m, options, pose, l.size, cylindroid_solid, links, posed);
   if (want_links) add_exact_links(m, links, assembled.axes);  // format step's solids, beside the meshes
-  if (wants(options, "assembly")) {
+  if (wants(options, Solid::assembly)) {
     sweep.input_angle_deg = angle_deg;  // from the build pose (position 1)
     m.report.assembly = sweep;
   }
   if (want_links) m.motion = linkage_motion(links, l.linkage, sweep);
-  if (wants(options, "mjcf")) m.mjcf = mjcf_linkage(links, options);
+  if (wants(options, Solid::mjcf)) m.mjcf = mjcf_linkage(links, options);
   add_figures(m, syn, l, surface, links, posed, assembled, options.chordal_error_mm);
   return m;
 }

@@ -3,24 +3,18 @@
 namespace screwmesh::pipeline {
 
 const std::vector<TaskKind>& task_kinds() {
-  static const std::vector<std::string_view> kSynthesis = {"cylindroid", "tetrahedron",      "tetrahedron-frame", "links",
-                                                           "assembly",   "print",            "clearance-coupon",  "kit",
-                                                           "mjcf"};
-  static const std::vector<std::string_view> kCylindroid = {"cylindroid", "cylindroid-strings", "clearance-coupon"};
+  using enum Solid;
+  static const std::vector<Solid> kSynthesis = {cylindroid, tetrahedron, tetrahedron_frame, links, assembly,
+                                                print,      clearance_coupon, kit, mjcf};
+  static const std::vector<Solid> kCylindroid = {cylindroid, cylindroid_strings, clearance_coupon};
+  static const std::vector<Solid> kSynthesisDefault = {cylindroid, tetrahedron, links, assembly, print, clearance_coupon};
   static const std::vector<TaskKind> kinds = {
-      {"positions", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly", "print", "clearance-coupon"}},
-      {"relative_screws", kSynthesis, {"cylindroid", "tetrahedron", "links", "assembly", "print", "clearance-coupon"}},
-      {"line_displacement", kCylindroid, {"cylindroid", "cylindroid-strings"}},
-      {"screws", kCylindroid, {"cylindroid", "cylindroid-strings"}},
+      {"positions", kSynthesis, kSynthesisDefault},
+      {"relative_screws", kSynthesis, kSynthesisDefault},
+      {"line_displacement", kCylindroid, {cylindroid, cylindroid_strings}},
+      {"screws", kCylindroid, {cylindroid, cylindroid_strings}},
   };
   return kinds;
-}
-
-const std::vector<std::string_view>& solid_names() {
-  static const std::vector<std::string_view> names = {"cylindroid", "cylindroid-strings", "tetrahedron",
-                                                      "tetrahedron-frame", "links", "assembly", "print",
-                                                      "clearance-coupon", "kit", "mjcf"};
-  return names;
 }
 
 const TaskKind* find_task_kind(std::string_view name) {

@@ -2,7 +2,7 @@
 // Internal: errors of the geometry a task gives, named as arguments of build_model.
 #include <utility>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::pipeline {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "screwmesh/spec/json_io.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::python {
 

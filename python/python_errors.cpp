@@ -1,7 +1,6 @@
 #include "python_errors.h"
 
-#include "screwmesh/core/input_error.h"
-#include "screwmesh/pipeline/job.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::python {
 
@@ -38,7 +37,7 @@ void register_errors(py::module_& m) {
       if (p) std::rethrow_exception(p);
     } catch (const core::InputError& e) {
       raise_input_error(e);
-    } catch (const pipeline::InvalidMeshError& e) {
+    } catch (const core::InvalidMeshError& e) {
       PyErr_SetString(invalid_mesh_error, e.what());
     }
   });

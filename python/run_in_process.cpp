@@ -9,7 +9,7 @@
 #include "screwmesh/output/output_folder.h"
 #include "screwmesh/report/report_json.h"
 #include "screwmesh/spec/run_spec.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::python {
 

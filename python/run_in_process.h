@@ -13,7 +13,7 @@ using nlohmann::json;
 
 // Runs the job spec into out (absent, empty or an earlier run's output) and returns
 // manifest.json; threads > 0 caps the TBB threads (--threads). Throws core::InputError naming the
-// spec's path or "out", pipeline::InvalidMeshError, std::runtime_error; out is then as it was.
+// spec's path or "out", core::InvalidMeshError, core::OutputError or another std::exception; out is then as it was.
 json run_in_process(const json& spec, const std::string& out, int threads);
 
 // What the run of spec would write as report.json, computed without writing any file: the

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {

@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "scene_data.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::raytrace {
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include "screwmesh/core/angle_units.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
@@ -26,7 +27,7 @@ EdgeDetector::EdgeDetector(const Scene::Impl& scene, const Camera& camera,
       height_(options.height),
       silhouettes_(options.silhouettes),
       creases_(options.creases),
-      cos_crease_(float(std::cos(options.crease_angle_deg * M_PI / 180.0))) {
+      cos_crease_(float(std::cos(options.crease_angle_deg * core::kRadiansPerDegree))) {
   const double h0 = camera.half_height_at(0.0), h1 = camera.half_height_at(1.0);
   pixel_constant_ = float(2.0 * h0 / height_);
   pixel_per_depth_ = float(2.0 * (h1 - h0) / height_);

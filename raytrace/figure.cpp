@@ -6,7 +6,7 @@
 
 #include "annotate.h"
 #include "figure_page.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/raytrace/png.h"
 

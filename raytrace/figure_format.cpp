@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/raytrace/figure.h"
 
 namespace screwmesh::raytrace {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "screwmesh/core/angle_units.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::raytrace {
@@ -69,7 +70,7 @@ Integrator::Integrator(const Scene::Impl& scene, const Camera& camera,
   const Vec3& l = options.light_direction;
   light_ = normalize(to_f(l.x() * camera.right() + l.y() * camera.up() - l.z() * camera.forward()));
   orthonormal_basis(light_, light_t1_, light_t2_);
-  light_cap_ = float(1.0 - std::cos(options.light_radius_deg * M_PI / 180.0));
+  light_cap_ = float(1.0 - std::cos(options.light_radius_deg * core::kRadiansPerDegree));
   const double diagonal = std::max(scene.bounds.diagonal(), 1e-30);
   ao_distance_ = float(options.ao_radius * diagonal);
   epsilon_ = float(2e-5 * diagonal);

@@ -4,11 +4,11 @@
 #include <png.h>
 
 #include <cstring>
-#include <stdexcept>
 #include <string>
 #include <system_error>
 
 #include "screwmesh/core/atomic_output.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::raytrace {
 
@@ -23,7 +23,7 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   png.format = PNG_FORMAT_RGBA;
   const bool ok = image.width > 0 && image.height > 0 &&
                   image.rgba.size() == std::size_t(image.width) * std::size_t(image.height) * 4;
-  if (!ok) throw std::runtime_error(path.string() + ": image has no pixels");
+  if (!ok) throw core::OutputError(path.string() + ": image has no pixels");
   if (image.has_alpha) {
     if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(), 0, nullptr))
       throw core::OutputError(path.string() + ": cannot write PNG: " + png.message);
@@ -44,12 +44,12 @@ Image read_png(const std::filesystem::path& path) {
   std::memset(&png, 0, sizeof png);
   png.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&png, path.c_str()))
-    throw std::runtime_error(path.string() + ": cannot read PNG: " + png.message);
+    throw core::InputError(path.string(), std::string("cannot read PNG: ") + png.message);
   const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   png.format = PNG_FORMAT_RGBA;
   Image image(int(png.width), int(png.height), alpha);
   if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr))
-    throw std::runtime_error(path.string() + ": cannot read PNG: " + png.message);
+    throw core::InputError(path.string(), std::string("cannot read PNG: ") + png.message);
   return image;
 }
 

@@ -16,7 +16,7 @@
 #include "film.h"
 #include "integrator.h"
 #include "ray_log.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::raytrace {
 

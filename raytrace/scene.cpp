@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "scene_data.h"
 #include "tube_mesh.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/core/part.h"
 
@@ -17,8 +17,8 @@ namespace screwmesh::raytrace {
 void check_embree(RTCDevice device, const char* what) {
   const RTCError e = rtcGetDeviceError(device);
   if (e != RTC_ERROR_NONE)
-    throw std::runtime_error(std::string("Embree: ") + what + " failed (error " +
-                             std::to_string(int(e)) + ")");
+    throw core::Error(core::ErrorKind::internal,
+                      std::string("Embree: ") + what + " failed (error " + std::to_string(int(e)) + ")");
 }
 
 namespace {
@@ -54,7 +54,7 @@ std::vector<float> corner_normals(const core::TriangleMesh& m, double smooth_ang
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) incident[fill[m.triangles[t][k]]++] = std::uint32_t(3 * t + k);
 
-  const double cos_smooth = std::cos(smooth_angle_deg * M_PI / 180.0);
+  const double cos_smooth = std::cos(smooth_angle_deg * core::kRadiansPerDegree);
   std::vector<float> out(9 * nt);
   for (std::size_t t = 0; t < nt; ++t) {
     for (int k = 0; k < 3; ++k) {

@@ -20,7 +20,7 @@ struct Device::Impl {
   ~Impl();
 };
 
-// Throws std::runtime_error naming `what` if Embree reported an error on the device.
+// Throws core::Error (internal) naming `what` if Embree reported an error on the device.
 void check_embree(RTCDevice device, const char* what);
 
 // One Embree geometry: a part, or all tubes together (triangles both).

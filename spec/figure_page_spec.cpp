@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "screwmesh/spec/json_io.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::spec {
 

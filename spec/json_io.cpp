@@ -13,7 +13,8 @@
 #include <vector>
 
 #include "screwmesh/spec/json_stop.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::spec {
@@ -223,7 +224,7 @@ geom::FiniteScrew read_displacement(const json& j, const std::string& path) {
   const Vec3 p = read_vec3(require(j, path, "point"), child_path(path, "point"));
   const double a = read_number(require(j, path, "angle_deg"), child_path(path, "angle_deg"));
   const double t = read_number(require(j, path, "translation"), child_path(path, "translation"));
-  return geom::FiniteScrew::from_axis(geom::Line::from_point_direction(p, d), a * M_PI / 180.0, t);
+  return geom::FiniteScrew::from_axis(geom::Line::from_point_direction(p, d), a * core::kRadiansPerDegree, t);
 }
 
 json to_json(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
@@ -253,7 +254,7 @@ json displacement_json(const geom::FiniteScrew& s) {
                 : s.kind == ScrewKind::translation ? "translation" : "identity";
   out["direction"] = s.kind == ScrewKind::identity ? json(nullptr) : to_json(s.axis);
   out["point"] = located ? to_json(s.point) : json(nullptr);
-  out["angle_deg"] = s.angle * 180.0 / M_PI;
+  out["angle_deg"] = s.angle * core::kDegreesPerRadian;
   out["translation"] = s.translation;
   out["pitch"] = number_or_null(s.pitch());
   out["parkin_pitch"] = number_or_null(s.parkin_pitch());

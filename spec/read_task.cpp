@@ -3,7 +3,7 @@
 #include <iterator>
 #include <variant>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::spec {
 

@@ -7,7 +7,7 @@
 #include "screwmesh/spec/read_task.h"
 #include "screwmesh/figures/figure_presets.h"
 #include "screwmesh/raytrace/figure.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::spec {
 
@@ -23,7 +23,7 @@ std::vector<std::string> names_of(const Range& r, Name name) {
   return out;
 }
 const std::vector<std::string> kTaskKinds = names_of(pipeline::task_kinds(), [](const auto& k) { return k.name; });
-const std::vector<std::string> kSolids = names_of(pipeline::solid_names(), [](std::string_view n) { return n; });
+const std::vector<std::string> kSolids = names_of(pipeline::all_solids(), pipeline::solid_name);
 const std::vector<std::string> kFormats = names_of(export_::spec_formats(), export_::format_name);
 
 std::string one_of(const json& j, const std::string& path, const std::vector<std::string>& allowed) {
@@ -180,9 +180,9 @@ pipeline::ModelOptions model_options(const json& j, const std::string& task_kind
     o.description = j["description"].get<std::string>();
   }
   if (j.contains("solids")) {
-    o.solids = list_of(j["solids"], "solids", kSolids);
+    for (const std::string& s : list_of(j["solids"], "solids", kSolids)) o.solids.push_back(*pipeline::parse_solid(s));
   } else {
-    o.solids = names_of(pipeline::find_task_kind(task_kind)->default_solids, [](std::string_view n) { return n; });
+    o.solids = pipeline::find_task_kind(task_kind)->default_solids;
   }
   if (j.contains("scale_mm")) o.scale_mm = positive(j["scale_mm"], "scale_mm");
   if (j.contains("thickness_mm")) o.thickness_mm = positive(j["thickness_mm"], "thickness_mm");

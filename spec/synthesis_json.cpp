@@ -4,6 +4,7 @@
 // the proof and context: the joint angles and residual per position, Modified Yu's coordinates and
 // the design-equation residuals per dyad, the Bennett linkage, the cylindroid's principal frame.
 #include "screwmesh/spec/synthesis_json.h"
+#include "screwmesh/core/angle_units.h"
 #include "screwmesh/geom/rr_synthesis.h"
 #include "screwmesh/spec/read_task.h"
 
@@ -11,7 +12,7 @@ namespace screwmesh::spec {
 
 namespace {
 
-constexpr double kToDeg = 180.0 / M_PI;
+constexpr double kToDeg = core::kDegreesPerRadian;
 
 json dyad_lines(const geom::RRDyad& d) {
   return {{"fixed_axis", to_json(d.fixed_axis)}, {"moving_axis", to_json(d.moving_axis)}};

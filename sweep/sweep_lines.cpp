@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "screwmesh/core/angle_units.h"
 #include "screwmesh/spec/json_io.h"
 #include "screwmesh/spec/run_spec.h"
 #include "screwmesh/pipeline/job.h"
@@ -19,7 +20,7 @@ using spec::require;
 namespace {
 
 using ordered = nlohmann::ordered_json;
-constexpr double kToDeg = 180.0 / M_PI;
+constexpr double kToDeg = core::kDegreesPerRadian;
 
 // A task line's keys: the id, one task, and the model options a design depends on.
 constexpr const char* kTaskKeys[] = {"id", "positions", "relative_screws", "description", "scale_mm",

@@ -9,7 +9,7 @@
 #include <memory>
 #include <ostream>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/sweep/sweep_stream.h"
 
 namespace screwmesh::sweep {

@@ -9,7 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "screwmesh/spec/json_io.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::sweep {
 
@@ -95,7 +95,7 @@ void write(std::vector<TaskLine>& batch, std::ostream& out, SweepCounts& counts)
     if (t.result->find("\"error\":null") == std::string::npos) ++counts.errors;
   }
   out.flush();
-  if (!out) throw std::runtime_error("RESULTS: write failed");
+  if (!out) throw core::OutputError("RESULTS: write failed");
   batch.clear();
 }
 

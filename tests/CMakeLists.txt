@@ -41,13 +41,11 @@ foreach(suite mesh export raytrace figures pipeline)
 endforeach()
 # The renderer's, the presets' and the run's tests once per instruction set Embree may pick on
 # users' CPUs (issue 13): one ctest each, skipped where this CPU lacks it (tests/run_with_isa.sh).
-if(TARGET raytrace_tests AND TARGET figures_tests)
-  foreach(isa sse4.2 avx avx2 avx512)
-    add_test(NAME isa.${isa} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_isa.sh ${isa}
-             $<TARGET_FILE:raytrace_tests> $<TARGET_FILE:figures_tests> $<TARGET_FILE:cli_tests>)
-    set_tests_properties(isa.${isa} PROPERTIES SKIP_RETURN_CODE 77 LABELS isa TIMEOUT 1200)
-  endforeach()
-endif()
+foreach(isa sse4.2 avx avx2 avx512)
+  add_test(NAME isa.${isa} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_with_isa.sh ${isa}
+           $<TARGET_FILE:raytrace_tests> $<TARGET_FILE:figures_tests> $<TARGET_FILE:cli_tests>)
+  set_tests_properties(isa.${isa} PROPERTIES SKIP_RETURN_CODE 77 LABELS isa TIMEOUT 1200)
+endforeach()
 # The print parts through PrusaSlicer and admesh (issue 15); skipped without the slicer, but not
 # on CI, where scripts/setup installs it.
 add_test(NAME slice_print COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slice_print.sh $<TARGET_FILE:screwmesh>
@@ -70,7 +68,7 @@ add_subdirectory(sweep)
 # hand. Without MuJoCo the test is still registered, and fails saying so (scripts/setup installs it).
 find_path(SCREWMESH_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(SCREWMESH_MUJOCO_LIBRARY mujoco)
-if(SCREWMESH_MUJOCO_INCLUDE_DIR AND SCREWMESH_MUJOCO_LIBRARY AND TARGET screwmesh_pipeline)
+if(SCREWMESH_MUJOCO_INCLUDE_DIR AND SCREWMESH_MUJOCO_LIBRARY)
   screwmesh_test_suite(mujoco_tests mujoco screwmesh_output)
   target_include_directories(mujoco_tests SYSTEM PRIVATE ${SCREWMESH_MUJOCO_INCLUDE_DIR})
   target_link_libraries(mujoco_tests PRIVATE ${SCREWMESH_MUJOCO_LIBRARY} nlohmann_json::nlohmann_json)
@@ -82,33 +80,26 @@ if(SCREWMESH_BUILD_FUZZ)
 endif()
 # Format step (issue 28, tests/cad): the STEP files read back by OCCT's own reader and checker,
 # and by PrusaSlicer (tests/cad/step_slicer.sh; fails, never skips, without it: scripts/setup installs it).
-if(TARGET screwmesh_cad AND TARGET screwmesh_pipeline)
-  find_package(OpenCASCADE CONFIG REQUIRED)
-  screwmesh_test_suite(cad_tests cad screwmesh_cad screwmesh_export screwmesh_mesh nlohmann_json::nlohmann_json
-                       TKernel TKMath TKG3d TKBRep TKGeomBase TKTopAlgo TKXSBase TKSTEP)
-  target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-  add_test(NAME step_slicer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cad/step_slicer.sh $<TARGET_FILE:screwmesh>
-           ${PROJECT_SOURCE_DIR})
-  set_tests_properties(step_slicer PROPERTIES LABELS slicer TIMEOUT 600)
-  # FreeCAD 0.20 imports each solid (optional: skipped without freecadcmd, not installed by setup).
-  add_test(NAME step_freecad COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cad/step_freecad.sh $<TARGET_FILE:screwmesh>
-           ${PROJECT_SOURCE_DIR})
-  set_tests_properties(step_freecad PROPERTIES SKIP_RETURN_CODE 77 LABELS freecad TIMEOUT 600)
-endif()
+find_package(OpenCASCADE CONFIG REQUIRED)
+screwmesh_test_suite(cad_tests cad screwmesh_cad screwmesh_export screwmesh_mesh nlohmann_json::nlohmann_json
+                     TKernel TKMath TKG3d TKBRep TKGeomBase TKTopAlgo TKXSBase TKSTEP)
+target_include_directories(cad_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+add_test(NAME step_slicer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cad/step_slicer.sh $<TARGET_FILE:screwmesh>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(step_slicer PROPERTIES LABELS slicer TIMEOUT 600)
+# FreeCAD 0.20 imports each solid (optional: skipped without freecadcmd, not installed by setup).
+add_test(NAME step_freecad COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cad/step_freecad.sh $<TARGET_FILE:screwmesh>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(step_freecad PROPERTIES SKIP_RETURN_CODE 77 LABELS freecad TIMEOUT 600)
 # The export suite also reads 3MF with lib3mf, the 3MF consortium's library, independently of
 # screwmesh's own reader under test, and edits 3MF packages (their unit) with libzip. It reads
 # files with assimp too: topology as Blender's importer sees it, and the readings of before.
-if(TARGET export_tests)
-  find_package(assimp 5.2 REQUIRED)
-  target_link_libraries(export_tests PRIVATE assimp::assimp)
-endif()
-if(TARGET export_tests AND TARGET screwmesh_lib3mf)
-  target_link_libraries(export_tests PRIVATE screwmesh_lib3mf PkgConfig::LIBZIP)
-endif()
+find_package(assimp 5.2 REQUIRED)
+target_link_libraries(export_tests PRIVATE assimp::assimp screwmesh_lib3mf PkgConfig::LIBZIP)
 # The Python module's pytest suite (issue 29, tests/python, docs/python.md) on the build tree's
 # package; python_install builds a wheel with pip into a fresh venv and imports it from outside
 # the checkout (slow: labelled).
-if(TARGET screwmesh_python)
+if(SCREWMESH_BUILD_PYTHON)
   set(python_test_env PYTHONPATH=${CMAKE_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
       SCREWMESH_EXE=$<TARGET_FILE:screwmesh> SCREWMESH_SOURCE_DIR=${PROJECT_SOURCE_DIR}
       SCREWMESH_BUILD_DIR=${CMAKE_BINARY_DIR})

@@ -6,7 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/lathe_mesh.h"
 #include "screwmesh/mesh/mesh_union.h"
@@ -32,7 +33,7 @@ constexpr double kDotPhase = 0.2718;
 // tessellated at exactly its slope (its polygon circumscribes the circle) and, at exactly 45°,
 // rounding left some of its facets a hair steeper than 45° over the collar, which the
 // printability analysis rightly counts as sagging onto it.
-constexpr double kConeSlope = 47.0 * M_PI / 180.0;
+constexpr double kConeSlope = 47.0 * core::kRadiansPerDegree;
 
 void check(const ClearanceCouponOptions& o) {
   if (o.clearances.empty()) throw core::InputError("clearances", "no clearance to make a joint for");

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <unordered_set>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/ruled_surface_sampling.h"
 #include "screwmesh/geom/vec.h"
 

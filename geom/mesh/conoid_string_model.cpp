@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "length_checks.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/mesh_union.h"
 #include "screwmesh/mesh/rod_mesh.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {

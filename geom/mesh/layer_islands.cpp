@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::mesh {
 namespace {

@@ -2,7 +2,7 @@
 // Input checks shared by the tessellations (internal to screwmesh_mesh).
 #include <cmath>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::mesh::detail {
 

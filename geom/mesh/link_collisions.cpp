@@ -5,7 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include "cgal_queries.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::mesh {
 

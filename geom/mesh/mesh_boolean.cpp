@@ -7,9 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/canonical_order.h"
 #include "screwmesh/mesh/mesh_difference.h"
 #include "screwmesh/mesh/mesh_union.h"
@@ -28,7 +28,7 @@ SurfaceMesh to_surface_mesh(const core::TriangleMesh& m, const char* what) {
   for (const auto& t : m.triangles) {
     using VI = SurfaceMesh::Vertex_index;
     if (sm.add_face(VI(t[0]), VI(t[1]), VI(t[2])) == SurfaceMesh::null_face())
-      throw std::runtime_error(std::string(what) + ": input is not an oriented 2-manifold");
+      throw core::Error(core::ErrorKind::internal, std::string(what) + ": input is not an oriented 2-manifold");
   }
   return sm;
 }
@@ -85,7 +85,7 @@ core::TriangleMesh to_triangle_mesh(SurfaceMesh& sm) {
 SurfaceMesh unite(SurfaceMesh& a, SurfaceMesh& b) {
   SurfaceMesh out;
   if (!PMP::corefine_and_compute_union(a, b, out))
-    throw std::runtime_error("mesh_union: corefinement gave a non-manifold union");
+    throw core::Error(core::ErrorKind::internal, "mesh_union: corefinement gave a non-manifold union");
   reorder(out);
   return out;
 }
@@ -126,7 +126,7 @@ core::TriangleMesh mesh_difference(const core::TriangleMesh& solid,
   if (b.is_empty()) return to_triangle_mesh(a);
   SurfaceMesh out;
   if (!PMP::corefine_and_compute_difference(a, b, out))
-    throw std::runtime_error("mesh_difference: corefinement gave a non-manifold difference");
+    throw core::Error(core::ErrorKind::internal, "mesh_difference: corefinement gave a non-manifold difference");
   return to_triangle_mesh(out);
 }
 

@@ -16,7 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/mesh/layer_islands.h"
 
@@ -279,7 +280,7 @@ PrintAnalysis analyze(const std::vector<core::TriangleMesh>& parts, const PrintA
   const Soup soup = parts.size() > 1 ? soup_of(parts, -1, true) : Soup{};
   std::optional<Tree> tree;
   if (!soup.triangles.empty()) tree.emplace(soup.triangles.begin(), soup.triangles.end());
-  const double steep = std::sin(o.overhang_deg * M_PI / 180.0) + 1e-6;
+  const double steep = std::sin(o.overhang_deg * core::kRadiansPerDegree) + 1e-6;
   for (int p = 0; p < int(parts.size()); ++p) {
     PartPrintability& r = out.parts[p];
     for (const auto& t : parts[p].triangles) {

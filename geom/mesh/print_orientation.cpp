@@ -6,7 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/angle_units.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/bed_placement.h"
 
 namespace screwmesh::mesh {
@@ -43,7 +44,7 @@ double overhang_of(const core::TriangleMesh& mesh, const Facets& f, const Vec3& 
   double bed = -std::numeric_limits<double>::infinity();
   for (const auto& v : mesh.vertices) bed = std::max(bed, down.dot(v));
   const double tol = 1e-6 * f.size;
-  const double steep = std::sin(max_overhang_deg * M_PI / 180.0);
+  const double steep = std::sin(max_overhang_deg * core::kRadiansPerDegree);
   double area = 0.0;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const double a = f.area_normal[i].norm();

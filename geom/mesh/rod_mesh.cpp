@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "length_checks.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/lathe_mesh.h"
 #include "screwmesh/geom/vec.h"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "length_checks.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 
 namespace screwmesh::mesh {

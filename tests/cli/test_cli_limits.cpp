@@ -118,19 +118,3 @@ TEST_F(CliLimits, PathsThatAreNotUtf8AreWrittenAndShown) {
 
 }  // namespace
 }  // namespace screwmesh::test
-
-#include "command.h"
-
-namespace screwmesh::test {
-namespace {
-
-// Whatever an exception says, the contract's error is one line with a reason.
-TEST(ErrorReason, IsNeverEmptyAndNeverTwoLines) {
-  EXPECT_EQ(cli::error_reason("", 2), "bad input (no reason given)");
-  EXPECT_EQ(cli::error_reason("", 1), "failed (no reason given)");
-  EXPECT_EQ(cli::error_reason("first\nsecond\r\n", 1), "first second  ");
-  EXPECT_EQ(cli::error_reason("x: why", 2), "x: why");
-}
-
-}  // namespace
-}  // namespace screwmesh::test

@@ -1,9 +1,9 @@
-// The spellings of numbers and indices in messages (core/short_number.h, core/input_error.h).
+// The spellings of numbers and indices in messages (core/short_number.h, core/error.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/core/short_number.h"
 
 namespace screwmesh::core {

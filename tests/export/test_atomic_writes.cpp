@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "export_fixture.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_mesh.h"
 
@@ -22,7 +22,7 @@ TEST_F(AtomicWrites, EveryFormatFailingOntoADirectoryLeavesNoTrace) {
     SCOPED_TRACE(std::string(export_::format_name(f)));
     const auto target = dir / std::string("scene").append(export_::extension(f));
     fs::create_directories(target / "occupied");
-    EXPECT_THROW(export_::write_mesh(parts, target, f), export_::ExportError);
+    EXPECT_THROW(export_::write_mesh(parts, target, f), core::OutputError);
     EXPECT_EQ(listing(), std::vector<std::string>{target.filename().string()});
     fs::remove_all(target);
   }
@@ -30,15 +30,15 @@ TEST_F(AtomicWrites, EveryFormatFailingOntoADirectoryLeavesNoTrace) {
 
 TEST_F(AtomicWrites, ObjWhoseMaterialFileCannotBePlacedWritesNeitherFile) {
   fs::create_directories(dir / "scene.mtl" / "occupied");
-  EXPECT_THROW(export_::write_mesh(three_parts(), dir / "scene.obj", export_::MeshFormat::obj), export_::ExportError);
+  EXPECT_THROW(export_::write_mesh(three_parts(), dir / "scene.obj", export_::MeshFormat::obj), core::OutputError);
   EXPECT_EQ(listing(), std::vector<std::string>{"scene.mtl"});
 }
 
-TEST_F(AtomicWrites, MissingDirectoryIsAnExportErrorAndCreatesNothing) {
+TEST_F(AtomicWrites, MissingDirectoryIsAnOutputErrorAndCreatesNothing) {
   for (const auto f : export_::all_formats()) {
     SCOPED_TRACE(std::string(export_::format_name(f)));
     EXPECT_THROW(export_::write_mesh(three_parts(), dir / "no" / std::string("x").append(export_::extension(f)), f),
-                 export_::ExportError);
+                 core::OutputError);
   }
   EXPECT_TRUE(listing().empty());
 }

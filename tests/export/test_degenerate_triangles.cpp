@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "export_fixture.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/remove_degenerate_triangles.h"
 #include "screwmesh/export/write_mesh.h"
@@ -37,20 +37,20 @@ TEST(RemoveDegenerateTriangles, RefusesZeroAreaBadIndexAndNonFinite) {
   try {
     export_::remove_degenerate_triangles(collinear, "cube");
     ADD_FAILURE() << "zero-area triangle accepted";
-  } catch (const export_::ExportError& e) {
+  } catch (const core::OutputError& e) {
     EXPECT_NE(std::string(e.what()).find("part 'cube': triangle 12"), std::string::npos) << e.what();
   }
   // Distinct vertices that round to the same float position: zero area in the file.
   TriangleMesh doubled = cube(1.0, Vec3::Zero());
   doubled.vertices.push_back(doubled.vertices[0] + Vec3(1e-12, 0, 0));
   doubled.triangles.push_back({0, 8, 3});
-  EXPECT_THROW(export_::remove_degenerate_triangles(doubled, "cube"), export_::ExportError);
+  EXPECT_THROW(export_::remove_degenerate_triangles(doubled, "cube"), core::OutputError);
   TriangleMesh bad_index = cube(1.0, Vec3::Zero());
   bad_index.triangles.push_back({0, 1, 99});
-  EXPECT_THROW(export_::remove_degenerate_triangles(bad_index, "cube"), export_::ExportError);
+  EXPECT_THROW(export_::remove_degenerate_triangles(bad_index, "cube"), core::OutputError);
   TriangleMesh nan = cube(1.0, Vec3::Zero());
   nan.vertices[3].y() = std::nan("");
-  EXPECT_THROW(export_::remove_degenerate_triangles(nan, "cube"), export_::ExportError);
+  EXPECT_THROW(export_::remove_degenerate_triangles(nan, "cube"), core::OutputError);
 }
 
 class DegenerateExport : public ScratchDir {};
@@ -86,7 +86,7 @@ TEST_F(DegenerateExport, RefusedPartWritesNothingAndKeepsTheOldFile) {
     export_::write_mesh(std::span(&good, 1), path, f);
     const auto before = listing();
     const auto size = std::filesystem::file_size(path);
-    EXPECT_THROW(export_::write_mesh(std::span(&bad, 1), path, f), export_::ExportError);
+    EXPECT_THROW(export_::write_mesh(std::span(&bad, 1), path, f), core::OutputError);
     EXPECT_EQ(listing(), before);
     EXPECT_EQ(std::filesystem::file_size(path), size);
     EXPECT_EQ(export_::import_mesh(path).triangle_count(), 12u);

@@ -11,7 +11,7 @@
 #include "hostile_files.h"
 #include "scratch_dir.h"
 #include "screwmesh/export/import_mesh.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::test {
 namespace {

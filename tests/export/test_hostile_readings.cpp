@@ -8,7 +8,7 @@
 #include "hostile_files.h"
 #include "scratch_dir.h"
 #include "screwmesh/export/import_mesh.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/core/part.h"
 

@@ -11,7 +11,7 @@
 #include "export_fixture.h"
 #include "glb_file.h"
 #include "gltf_validator.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_mesh.h"
 #include "screwmesh/export/write_motion_glb.h"
@@ -218,7 +218,7 @@ TEST_F(MotionGlb, RefusesKeysThatDoNotMatchAndLeavesNoFile) {
       core::AtomicOutput out;
       export_::write_motion_glb(parts, m, "cycle", dir / "motion.glb", out);
       ADD_FAILURE() << "accepted: " << c.expect;
-    } catch (const export_::ExportError& e) {
+    } catch (const core::OutputError& e) {
       EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
     }
     EXPECT_TRUE(listing().empty()) << c.expect;

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "export_fixture.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/remove_degenerate_triangles.h"
 #include "screwmesh/export/write_mesh.h"
 #include "screwmesh/geom/vec.h"
@@ -25,7 +25,7 @@ TriangleMesh big_torus() { return torus(12.5, 3.1, Vec3(-40.3, 7.7, 2.9), 48, 24
 std::string refusal(const TriangleMesh& m) {
   try {
     export_::remove_degenerate_triangles(m, "torus");
-  } catch (const export_::ExportError& e) {
+  } catch (const core::OutputError& e) {
     return e.what();
   }
   return "accepted";

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "export_fixture.h"
-#include "screwmesh/export/export_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/export/import_mesh.h"
 #include "screwmesh/export/write_part_files.h"
 
@@ -47,7 +47,7 @@ TEST_F(PartFiles, ClashingFileNamesAreRefusedAndNothingIsWritten) {
   parts[0].name = "cube_1";  // … clashes with this one
   {
     core::AtomicOutput out;
-    EXPECT_THROW(export_::write_part_files(parts, dir, export_::all_formats(), out), export_::ExportError);
+    EXPECT_THROW(export_::write_part_files(parts, dir, export_::all_formats(), out), core::OutputError);
   }
   EXPECT_TRUE(listing().empty());
 }

@@ -10,7 +10,7 @@
 #include "screwmesh/geom/bennett_tetrahedron.h"
 #include "screwmesh/geom/common_normal.h"
 #include "screwmesh/geom/finite_screw.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 
 namespace screwmesh::geom {

@@ -8,7 +8,7 @@
 #include "random_geometry.h"
 #include "screwmesh/geom/finite_screw_cylindroid.h"
 #include "screwmesh/geom/generator_combination.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::geom {
 using screwmesh::core::InputError;

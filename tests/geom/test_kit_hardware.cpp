@@ -1,7 +1,7 @@
 // ISO hardware of the bolted kit: the table's sizes and the screw length for a stack.
 #include <gtest/gtest.h>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/kit_hardware.h"
 
 namespace screwmesh::geom {

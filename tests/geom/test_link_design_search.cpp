@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "random_geometry.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/link_design_search.h"
 
 namespace screwmesh::geom {

@@ -3,7 +3,7 @@
 
 #include "random_geometry.h"
 #include "screwmesh/geom/finite_screw.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::geom {
 using screwmesh::core::InputError;

@@ -3,7 +3,7 @@
 // cross-check, and the refusals of degenerate tasks.
 #include <gtest/gtest.h>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/rr_synthesis.h"
 
 namespace screwmesh::geom {

@@ -6,7 +6,7 @@
 
 #include "random_geometry.h"
 #include "screwmesh/geom/finite_screw.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/principal_screws.h"
 #include "screwmesh/geom/two_screw_cylindroid.h"
 

@@ -4,7 +4,7 @@
 #include "bennett_fixture.h"
 #include "random_geometry.h"
 #include "refused_argument.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/link_design_search.h"
 #include "screwmesh/mesh/bennett_link_parts.h"
 #include "screwmesh/mesh/link_collisions.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "refused_argument.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/clearance_coupon.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/print_analysis.h"

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "random_geometry.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/conoid_slab.h"
 #include "screwmesh/mesh/conoid_solid.h"
 #include "screwmesh/mesh/cylindroid_surface.h"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "random_geometry.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/conoid_string_model.h"
 #include "screwmesh/mesh/cylindroid_surface.h"

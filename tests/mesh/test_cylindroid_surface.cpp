@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "random_geometry.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/cylindroid_surface.h"
 #include "screwmesh/mesh/ruled_surface_mesh.h"
 #include "screwmesh/geom/vec.h"

@@ -3,6 +3,7 @@
 
 #include "mesh_fixtures.h"
 #include "random_geometry.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/mesh_difference.h"
 #include "screwmesh/mesh/mesh_union.h"
 #include "screwmesh/mesh/mesh_validity.h"
@@ -58,7 +59,13 @@ TEST(MeshUnion, RandomRodStarsAreValid) {
 TEST(MeshUnion, RefusesANonManifoldInput) {
   auto open = box_at(Vec3::Zero(), Vec3::Ones());
   const auto welded = test::welded(test::appended(open, box_at(Vec3(1, 1, 0), Vec3::Ones())));
-  EXPECT_THROW(mesh_union(welded, box_at(Vec3(3, 0, 0), Vec3::Ones())), std::runtime_error);
+  try {
+    (void)mesh_union(welded, box_at(Vec3(3, 0, 0), Vec3::Ones()));
+    FAIL() << "a non-manifold input was united";
+  } catch (const std::exception& e) {  // as the command line catches it (cli/main.cpp)
+    EXPECT_EQ(core::exit_code(e), 1);  // an internal failure: the user's input was no mesh
+    EXPECT_EQ(core::one_line(e.what(), core::exit_code(e)), "mesh_union: input is not an oriented 2-manifold");
+  }
 }
 
 TEST(MeshDifference, DrilledCubeHasGenusOneAndTheRemainingVolume) {

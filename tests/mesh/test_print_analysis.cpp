@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "mesh_fixtures.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/mesh_union.h"
 #include "screwmesh/mesh/print_analysis.h"
 

@@ -5,7 +5,7 @@
 #include "refused_argument.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/rr_synthesis.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/chordal_segments.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/rod_mesh.h"

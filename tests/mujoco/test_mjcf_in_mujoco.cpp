@@ -31,7 +31,7 @@ class MjcfInMujoco : public ::testing::Test {
     fs::create_directories(written->dir);
     pipeline::Job job;
     job.task = default_task();
-    job.model.solids = {"mjcf"};
+    job.model.solids = {pipeline::Solid::mjcf};
     written->files = output::write_job_files(job, written->dir);
     const auto& dyads = written->files.model.report.synthesis->dyads;
     written->linkage = geom::BennettLinkage::from_dyads(dyads[0].world.fixed_axis, dyads[0].world.moving_axis,

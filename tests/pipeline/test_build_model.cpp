@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/bennett_linkage.h"
 #include "screwmesh/geom/line.h"
 #include "screwmesh/pipeline/build_model.h"
@@ -30,7 +30,7 @@ RelativeScrewsTask tsai_roth() {
 }
 
 // Quick options: few solids, coarse tessellation.
-ModelOptions coarse(std::vector<std::string> solids) {
+ModelOptions coarse(std::vector<Solid> solids) {
   ModelOptions o;
   o.solids = std::move(solids);
   o.chordal_error_mm = 0.5;
@@ -47,7 +47,7 @@ std::string refused_argument(const Task& task, const ModelOptions& options) {
 }
 
 TEST(BuildModel, TsaiRothGivesPerezGraciasBennettLinkage) {
-  const Model m = build_model(tsai_roth(), coarse({"tetrahedron"}));
+  const Model m = build_model(tsai_roth(), coarse({Solid::tetrahedron}));
   ASSERT_TRUE(m.report.synthesis.has_value());
   // Perez Gracia §5.3.1: r = 0.7649541536, p = 2.2236487496 (docs/conventions.md's verified digits)
   EXPECT_NEAR(m.report.synthesis->bennett.r, 0.7649541536, 5e-11);
@@ -61,11 +61,11 @@ TEST(BuildModel, TsaiRothGivesPerezGraciasBennettLinkage) {
 
 TEST(BuildModel, ScaleMakesTheModelAbout120MillimetresUnlessGiven) {
   const double longest = 2.0 * 2.2236487496;  // the extent sized: twice the longest link
-  const Model sized = build_model(tsai_roth(), coarse({"tetrahedron"}));
+  const Model sized = build_model(tsai_roth(), coarse({Solid::tetrahedron}));
   // a round 1, 2 or 5 × 10^k at most 120 mm / extent
   EXPECT_LE(sized.report.scale_mm * longest, 120.0);
   EXPECT_GT(sized.report.scale_mm * longest, 120.0 / 2.5);
-  ModelOptions o = coarse({"tetrahedron"});
+  ModelOptions o = coarse({Solid::tetrahedron});
   o.scale_mm = 7.0;
   EXPECT_EQ(build_model(tsai_roth(), o).report.scale_mm, 7.0);
 }
@@ -74,7 +74,7 @@ TEST(BuildModel, TheSameTaskAsPositionsGivesTheSameLinkage) {
   const RelativeScrewsTask r = tsai_roth();
   const geom::RigidTransform p1 = geom::RigidTransform::identity();
   const PositionsTask p{{p1, r.s12.to_transform() * p1, r.s13.to_transform() * p1}};
-  const Model a = build_model(r, coarse({"tetrahedron"})), b = build_model(p, coarse({"tetrahedron"}));
+  const Model a = build_model(r, coarse({Solid::tetrahedron})), b = build_model(p, coarse({Solid::tetrahedron}));
   EXPECT_EQ(b.report.task_kind, "positions");
   EXPECT_NEAR(a.report.synthesis->bennett.r, b.report.synthesis->bennett.r, 1e-9);
   EXPECT_NEAR(a.report.synthesis->bennett.xi, b.report.synthesis->bennett.xi, 1e-9);
@@ -83,19 +83,19 @@ TEST(BuildModel, TheSameTaskAsPositionsGivesTheSameLinkage) {
 TEST(BuildModel, RefusalsNameTheArgument) {
   RelativeScrewsTask parallel = tsai_roth();
   parallel.s13 = table_row({0, 0, 1}, {0, 1, 0}, 70, 0.6);  // axis parallel to S12
-  EXPECT_EQ(refused_argument(parallel, coarse({"tetrahedron"})), "task.s13");
+  EXPECT_EQ(refused_argument(parallel, coarse({Solid::tetrahedron})), "task.s13");
   const geom::Vec3 g(0, 0, 1);
-  EXPECT_EQ(refused_argument(LineDisplacementTask{g, {1, 0, 0}, g, {0, 5, -1}}, coarse({"cylindroid"})), "task.g2");
+  EXPECT_EQ(refused_argument(LineDisplacementTask{g, {1, 0, 0}, g, {0, 5, -1}}, coarse({Solid::cylindroid})), "task.g2");
   const geom::Screw z{geom::Line::from_point_direction({0, 0, 0}, g), 0.5};
-  EXPECT_EQ(refused_argument(ScrewsTask{{z, z}}, coarse({"cylindroid"})), "task.screws[1]");
-  EXPECT_EQ(refused_argument(tsai_roth(), coarse({"cylindroid-strings"})), "solids");
-  ModelOptions fine = coarse({"tetrahedron"});
+  EXPECT_EQ(refused_argument(ScrewsTask{{z, z}}, coarse({Solid::cylindroid})), "task.screws[1]");
+  EXPECT_EQ(refused_argument(tsai_roth(), coarse({Solid::cylindroid_strings})), "solids");
+  ModelOptions fine = coarse({Solid::tetrahedron});
   fine.chordal_error_mm = 1e-6;  // millions of triangles: beyond the limits of docs/spec.md
   EXPECT_EQ(refused_argument(tsai_roth(), fine), "chordal_error_mm");
 }
 
 TEST(BuildModel, AssemblyReportsItsSweepAndPose) {
-  ModelOptions o = coarse({"assembly"});
+  ModelOptions o = coarse({Solid::assembly});
   o.assembly_angle_deg = 200.0;
   const Model m = build_model(tsai_roth(), o);
   ASSERT_TRUE(m.report.assembly.has_value());
@@ -131,7 +131,7 @@ TEST(BuildModel, AssemblyReportsItsSweepAndPose) {
 // kept all through the motion; at an angle the certificate leaves out, links that meet are refused.
 TEST(BuildModel, TheDefaultLinkageTurnsFullyWithTheClearance) {
   for (const double clearance : {0.3, 0.6}) {
-    ModelOptions o = coarse({"assembly"});
+    ModelOptions o = coarse({Solid::assembly});
     o.clearance_mm = clearance;
     const Model m = build_model(tsai_roth(), o);
     ASSERT_TRUE(m.report.assembly.has_value());
@@ -148,7 +148,7 @@ TEST(BuildModel, AnAssemblyWhoseLinksMeetIsRefused) {
   const double alpha = 80 * kDeg, beta = 85 * kDeg;
   const geom::BennettLinkage l = geom::BennettLinkage::from_parameters(3, alpha, 3 * std::sin(beta) / std::sin(alpha), beta);
   const PositionsTask task{{l.at(0.3).coupler, l.at(1.0).coupler, l.at(1.8).coupler}};
-  ModelOptions o = coarse({"assembly"});
+  ModelOptions o = coarse({Solid::assembly});
   const Model m = build_model(task, o);
   ASSERT_TRUE(m.report.assembly.has_value());
   const AssemblyReport& a = *m.report.assembly;
@@ -168,7 +168,7 @@ TEST(BuildModel, AnAssemblyWhoseLinksMeetIsRefused) {
   try {
     build_model(task, o);
     ADD_FAILURE() << "no refusal at " << blocked;
-  } catch (const InvalidMeshError& e) {
+  } catch (const core::InvalidMeshError& e) {
     EXPECT_NE(std::string(e.what()).find("link-"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("interpenetrate"), std::string::npos) << e.what();
   }

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/mesh/mesh_validity.h"
 #include "screwmesh/mesh/print_analysis.h"
 #include "screwmesh/pipeline/build_model.h"
@@ -29,7 +29,7 @@ RelativeScrewsTask tsai_roth_task() {
 
 ModelOptions kit_only() {
   ModelOptions o;
-  o.solids = {"kit"};
+  o.solids = {Solid::kit};
   return o;
 }
 

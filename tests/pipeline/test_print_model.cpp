@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/line.h"
 #include "screwmesh/mesh/clearance_coupon.h"
 #include "screwmesh/mesh/mesh_validity.h"
@@ -27,7 +27,7 @@ RelativeScrewsTask tsai_roth_task() {
   return {screw({0, 0, 0}, {0, 0, 1}, 40, 0.8), screw({0, 1, 0}, {0.5, 0, std::sqrt(0.75)}, 70, 0.6)};
 }
 
-ModelOptions with_solids(std::vector<std::string> solids) {
+ModelOptions with_solids(std::vector<Solid> solids) {
   ModelOptions o;
   o.solids = std::move(solids);
   o.chordal_error_mm = 0.2;
@@ -54,7 +54,7 @@ double area_on_bed(const core::TriangleMesh& m) {
 }
 
 TEST(PrintModel, EveryPartLiesOnTheBedOnAFaceSideBySide) {
-  const Model m = build_model(tsai_roth_task(), with_solids({"tetrahedron", "links", "clearance-coupon"}));
+  const Model m = build_model(tsai_roth_task(), with_solids({Solid::tetrahedron, Solid::links, Solid::clearance_coupon}));
   ASSERT_EQ(m.parts.size(), 6u);
   EXPECT_EQ(m.parts[5].name, "clearance-coupon");
   double previous_end = -std::numeric_limits<double>::infinity();
@@ -76,7 +76,7 @@ TEST(PrintModel, EveryPartLiesOnTheBedOnAFaceSideBySide) {
 // bores' crowns and the pins' undersides within two layers of their mates: the printability
 // analysis finds it, and no print is written (the issue measured 55 mm² under 0.4 mm in all).
 TEST(PrintModel, APrintThatWouldFuseIsAnalysedAndNotWritten) {
-  const Model m = build_model(tsai_roth_task(), with_solids({"links", "print"}));
+  const Model m = build_model(tsai_roth_task(), with_solids({Solid::links, Solid::print}));
   for (const core::Part& p : m.parts) EXPECT_NE(p.name, "print");
   ASSERT_TRUE(m.report.print);
   const PrintReport& r = *m.report.print;
@@ -96,7 +96,7 @@ TEST(PrintModel, APrintThatWouldFuseIsAnalysedAndNotWritten) {
 }
 
 TEST(PrintModel, AssemblyStaysInTheWorldFrame) {
-  const Model m = build_model(tsai_roth_task(), with_solids({"links", "assembly"}));
+  const Model m = build_model(tsai_roth_task(), with_solids({Solid::links, Solid::assembly}));
   ASSERT_EQ(m.assembly.size(), 4u);
   ASSERT_TRUE(m.motion && m.report.assembly);
   // The assembled links are where the motion puts them at the assembly's angle, vertex for vertex,
@@ -118,12 +118,12 @@ TEST(PrintModel, AssemblyStaysInTheWorldFrame) {
 
 TEST(PrintModel, CouponForEveryTaskPrintForSynthesisOnly) {
   const LineDisplacementTask line{{1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  const Model m = build_model(line, with_solids({"clearance-coupon"}));
+  const Model m = build_model(line, with_solids({Solid::clearance_coupon}));
   ASSERT_EQ(m.parts.size(), 1u);
   EXPECT_EQ(m.parts[0].name, "clearance-coupon");
   EXPECT_TRUE(mesh::check_mesh(m.parts[0].mesh).valid);
   try {
-    build_model(line, with_solids({"print"}));
+    build_model(line, with_solids({Solid::print}));
     ADD_FAILURE() << "print of a cylindroid task accepted";
   } catch (const core::InputError& e) {
     EXPECT_EQ(e.field_path, "solids");
@@ -134,7 +134,7 @@ TEST(PrintModel, CouponForEveryTaskPrintForSynthesisOnly) {
 // axial_gap = axial_clearance_mm (laid on the bed, which moves it rigidly), not the default's.
 TEST(PrintModel, CouponJointsHaveTheLinksAxialGap) {
   const LineDisplacementTask line{{1, 0, 0}, {0, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  ModelOptions o = with_solids({"clearance-coupon"});
+  ModelOptions o = with_solids({Solid::clearance_coupon});
   o.axial_clearance_mm = 0.5;
   const double volume = mesh::check_mesh(build_model(line, o).parts.at(0).mesh).volume;
   mesh::ClearanceCouponOptions c;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/line.h"
 #include "screwmesh/geom/rr_synthesis.h"
 #include "screwmesh/pipeline/sweep.h"
@@ -80,7 +80,7 @@ TEST(SweepTask, SynthLearnsTheLinkageOnly) {
 
 TEST(SweepTask, DesignAndPrintOfTheDefaultTaskAreTheSampleTablesNumbers) {
   ModelOptions options;
-  options.solids = {"links", "cylindroid"};  // replaced by the sweep's own
+  options.solids = {Solid::links, Solid::cylindroid};  // replaced by the sweep's own
   const SweepOutcome d = sweep_task(tsai_roth(), options, SweepWhat::design);
   ASSERT_TRUE(d.assembly);
   EXPECT_TRUE(d.assembly->full_turn);

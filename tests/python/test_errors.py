@@ -90,3 +90,12 @@ def test_cylindroid_and_check_errors():
     assert e.argument == "screws"
     e = raised(screwmesh.check, paths=["/nonexistent/part.stl"])
     assert e.argument == "/nonexistent/part.stl"
+
+
+def test_read_image_of_a_file_that_is_no_png_names_the_file(tmp_path):
+    path = tmp_path / "not.png"
+    path.write_bytes(b"GIF89a\n")
+    e = raised(screwmesh.read_image, path=str(path))
+    assert e.argument == str(path)
+    assert e.reason.startswith("cannot read PNG: ")
+    assert str(e) == e.argument + ": " + e.reason and "\n" not in str(e)

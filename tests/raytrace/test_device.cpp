@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/raytrace/device.h"
 
 namespace {

@@ -5,10 +5,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <vector>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/raytrace/figure.h"
 #include "screwmesh/raytrace/png.h"
 #include "screwmesh/raytrace/render.h"
@@ -252,12 +253,34 @@ TEST(Png, FailedWriteLeavesNoFile) {
   const Image back = read_png(dir / "ok.png");
   EXPECT_FALSE(back.has_alpha);
   EXPECT_TRUE(back.rgba == img.rgba);
-  EXPECT_THROW(write_png(img, dir / "missing" / "x.png"), std::runtime_error);
-  EXPECT_THROW(write_png(Image{}, dir / "empty.png"), std::runtime_error);
+  EXPECT_THROW(write_png(img, dir / "missing" / "x.png"), core::OutputError);
+  EXPECT_THROW(write_png(Image{}, dir / "empty.png"), core::OutputError);
   EXPECT_FALSE(std::filesystem::exists(dir / "empty.png"));
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1);  // ok.png, and no temporary left behind
+  std::filesystem::remove_all(dir);
+}
+
+// A file that is no PNG is bad input naming the file: exit 2 and one line, as the command line
+// and Python's read_image (screwmesh.InputError) report it.
+TEST(Png, UnreadableFileIsBadInputNamingIt) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("screwmesh-raytrace-png-bad-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "not.png";
+  std::ofstream(path) << "GIF89a\n";
+  try {
+    (void)read_png(path);
+    FAIL() << "read a file that is no PNG";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.field_path, path.string());
+    EXPECT_EQ(core::exit_code(e), 2);
+    const std::string line = core::one_line(e.what(), core::exit_code(e));
+    EXPECT_EQ(line.rfind(path.string() + ": cannot read PNG: ", 0), 0u) << line;
+    EXPECT_EQ(line.find('\n'), std::string::npos);
+  }
+  EXPECT_THROW((void)read_png(dir / "missing.png"), core::InputError);
   std::filesystem::remove_all(dir);
 }
 

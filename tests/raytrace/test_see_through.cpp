@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/raytrace/figure.h"
 #include "simple_meshes.h"
 

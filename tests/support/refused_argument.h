@@ -2,7 +2,7 @@
 // refused_argument: the argument an InputError names when a call refuses its input.
 #include <string>
 
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 
 namespace screwmesh::test {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "screwmesh/spec/json_io.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/sweep/sweep_results.h"
 #include "screwmesh/sweep/sweep_stream.h"
 

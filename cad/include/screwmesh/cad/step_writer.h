@@ -20,17 +20,12 @@ struct StepSolid {
   geom::RigidTransform placement = geom::RigidTransform::identity();
 };
 
-// A solid OCCT could not make or write (a boolean that failed, a shape BRepCheck finds invalid):
-// exit 1, naming the solid.
-struct CadError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 // Writes the solids to `path` as one STEP file whose product is named `product`: each solid the
 // fusion of its rods, turned profiles and polyhedra, one named solid per entry, in millimetres. The header's
 // time stamp and names are fixed, so that the same solids write the same bytes. Staged in `out`
 // (nothing appears until out.commit()). Any thread: OCCT's writer settings are global, so one
-// file is written at a time. Throws CadError.
+// file is written at a time. Throws core::Error of kind internal, naming the solid or the path,
+// when OCCT cannot make or write a solid (a boolean that failed, a shape BRepCheck finds invalid).
 void write_step(std::span<const StepSolid> solids, const std::string& product, const std::filesystem::path& path,
                 core::AtomicOutput& out);
 

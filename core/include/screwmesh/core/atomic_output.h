@@ -6,18 +6,13 @@
 // The run's output folder (output/include/screwmesh/output/output_folder.h) then moves the staged files into place as a whole.
 #include <filesystem>
 #include <mutex>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "screwmesh/core/error.h"  // commit() throws OutputError
+
 namespace screwmesh::core {
-
-// A file could not be written (I/O failure, a full disk, a missing directory). Exit code 1.
-struct OutputError : std::runtime_error {
-  explicit OutputError(const std::string& what) : std::runtime_error(what) {}
-};
-
 
 class AtomicOutput {
  public:

@@ -8,7 +8,7 @@
 namespace screwmesh::export_ {
 
 // Returns mesh without its triangles that repeat a vertex index (no surface, no normal; dropping
-// one keeps a closed mesh closed) and without the vertices no triangle uses. Throws ExportError
+// one keeps a closed mesh closed) and without the vertices no triangle uses. Throws core::OutputError
 // naming part_name and the triangle when a triangle has three distinct indices but zero area in
 // float coordinates (a T-junction or a doubled vertex: removing it would open the mesh), when an
 // index is out of range, or when a coordinate is not finite.

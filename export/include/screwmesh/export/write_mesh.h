@@ -19,7 +19,7 @@ namespace screwmesh::export_ {
 // part's colour per vertex; OBJ shares positions and gets angle-weighted vertex normals split at
 // creases of more than 30°; PLY, glb and 3MF have no normals. OBJ also writes path with extension
 // .mtl. The bytes depend on the parts alone. Staged into `out`: nothing appears until
-// out.commit(). Returns the number of triangles written. Throws ExportError: empty or duplicate
+// out.commit(). Returns the number of triangles written. Throws core::OutputError: empty or duplicate
 // part names, no parts, degenerate geometry, write failure.
 std::size_t write_mesh(std::span<const core::Part> parts, const std::filesystem::path& path, MeshFormat f,
                        core::AtomicOutput& out);

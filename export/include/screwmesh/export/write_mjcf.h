@@ -64,8 +64,8 @@ struct MjcfFiles {
 std::string mjcf_text(const MjcfLinkage& model);
 
 // Writes dir/linkage.xml and the four meshes (dir must exist), staged into out. Throws
-// ExportError for a mesh that cannot be written, std::invalid_argument for a model without mass
-// or a keeled piece (a link shaped for printing alone, which no MuJoCo primitive holds).
+// core::OutputError for a mesh that cannot be written, and for a model no MJCF file can hold: a
+// link without mass or a keeled piece (a link shaped for printing alone, no MuJoCo primitive).
 MjcfFiles write_mjcf(const MjcfLinkage& model, const std::filesystem::path& dir, core::AtomicOutput& out);
 
 }  // namespace screwmesh::export_

@@ -32,7 +32,7 @@ struct PartsMotion {
 // LINEAR samplers over one shared input of the key times: consecutive quaternions are on the same
 // side (q_k · q_{k−1} ≥ 0), so that interpolation turns the short way and never spins. Key values
 // are stored as floats. The bytes depend on the inputs alone. Staged into `out`: nothing appears
-// until out.commit(). Returns the number of triangles written. Throws ExportError: no parts, an
+// until out.commit(). Returns the number of triangles written. Throws core::OutputError: no parts, an
 // unnamed part or two of one name, geometry write_mesh refuses, no key, a key count or a key's
 // part count that does not match, times not finite or not strictly increasing (as floats), a pose
 // that is not finite or whose rotation is not orthonormal with det +1 (within 1e-6), a write failure.

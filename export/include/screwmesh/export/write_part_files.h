@@ -26,7 +26,7 @@ std::string file_name(const std::string& stem, MeshFormat f);
 // Writes each part alone to dir/file_name(part.name, f), for every f in formats (write_mesh); a
 // file of several parts together is write_mesh's. The files are written in parallel (TBB); the
 // list is in the order of formats, then of parts, whatever the threads.
-// Staged in `out`: nothing appears until out.commit(). Throws ExportError (also when two files
+// Staged in `out`: nothing appears until out.commit(). Throws core::OutputError (also when two files
 // would get the same name).
 std::vector<WrittenFile> write_part_files(std::span<const core::Part> parts, const std::filesystem::path& dir,
                                           std::span<const MeshFormat> formats, core::AtomicOutput& out);

@@ -13,7 +13,7 @@ inline constexpr const char* kReplacedPrefix = ".screwmesh-replaced-";
 
 // Finishes or undoes the commit of every killed run whose folders are in dir, by their names
 // alone (see OutputFolder), and removes its staging. dir must be locked by the caller: no live
-// run owns any of them then. Throws std::runtime_error naming what it cannot remove or move.
+// run owns any of them then. Throws core::OutputError naming what it cannot remove or move.
 void recover_leftovers(const std::filesystem::path& dir);
 
 }  // namespace screwmesh::output

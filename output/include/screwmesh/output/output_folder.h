@@ -49,7 +49,7 @@ class OutputFolder {
   // Moves the staged entries `names` into DIR (single: every staged entry, replacing all of the
   // earlier output; batch: the folders of the jobs that succeeded, each replacing its namesake).
   // Returns false, with DIR as it was, when keep_going() says no before the point of no return;
-  // throws std::runtime_error, with DIR as it was, when a move fails, and core::InputError when
+  // throws core::OutputError, with DIR as it was, when a move fails, and core::InputError when
   // DIR was given something else than an earlier output while the run worked.
   // Test hook: SCREWMESH_TEST_FAIL_COMMIT_STEP=K makes the K-th move fail (rollback is tested).
   bool commit(const std::vector<std::string>& names, const std::function<bool()>& keep_going);

@@ -29,7 +29,7 @@ struct JobOutcome {
 JobOutcome run_job(const std::string& spec_path, const std::filesystem::path& out_dir,
                    const JobProgress& progress = {});
 // The same job from a spec already read (spec_name, for the outcome), which throws instead:
-// core::InputError naming the spec's path, pipeline::InvalidMeshError, or another exception (the
+// core::InputError naming the spec's path, core::InvalidMeshError, or another exception (the
 // Python module's run, python/run_in_process.cpp).
 JobOutcome run_spec_json(const json& spec_json, const std::string& spec_name, const std::filesystem::path& out_dir,
                          const JobProgress& progress = {});

@@ -36,8 +36,8 @@ using JobProgress = std::function<void(double)>;
 // Builds the model (pipeline::build_job_model) and writes its files into dir (which must exist):
 // every solid checked, then written in every format, and every figure rendered. Throws
 // core::InputError naming the argument (build_model's, or "figures[i].preset" /
-// "figures[i].frames"), pipeline::InvalidMeshError for a solid that fails the check,
-// std::runtime_error for a file that cannot be written.
+// "figures[i].frames"), core::InvalidMeshError for a solid that fails the check,
+// core::OutputError for a file that cannot be written.
 JobFiles write_job_files(const pipeline::Job& job, const std::filesystem::path& dir, const JobProgress& progress = {});
 
 }  // namespace screwmesh::output

@@ -12,7 +12,7 @@ namespace screwmesh::pipeline {
 // How the solids are sized and tessellated (docs/spec.md); the names are the spec's.
 struct ModelOptions {
   std::string description;
-  std::vector<std::string> solids;  // names from solid_names(), each one the task kind can make
+  std::vector<Solid> solids;        // each one the task kind can make (TaskKind::solids)
   double scale_mm = 0.0;            // millimetres per input length unit; 0: sized from the geometry
   double thickness_mm = 1.2;        // wall of the printable cylindroid solid
   double clearance_mm = 0.3;        // radial joint clearance of the link parts, and the least gap

@@ -4,7 +4,6 @@
 #include <cstddef>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,11 +33,6 @@ struct Job {
   ModelOptions model;
   std::vector<export_::MeshFormat> formats;
   std::vector<FigureRequest> figures;
-};
-
-// A solid the tool made fails the validity check: an error (exit 3), never a warning.
-struct InvalidMeshError : std::runtime_error {
-  using std::runtime_error::runtime_error;
 };
 
 // Refuses a job with format step and a solid that has no exact B-rep (the cylindroid's, and

@@ -24,7 +24,7 @@ std::string_view sweep_what_name(SweepWhat what);
 // The SweepWhat named name, or nullopt.
 std::optional<SweepWhat> find_sweep_what(std::string_view name);
 // The solids build_model is asked for at `what`: none; "assembly"; "assembly" and "print".
-std::vector<std::string> sweep_solids(SweepWhat what);
+std::vector<Solid> sweep_solids(SweepWhat what);
 
 // Shard K of N (1 ≤ K ≤ N) of a sweep.
 struct SweepShard {

@@ -11,6 +11,7 @@
 #include "screwmesh/geom/finite_screw.h"
 #include "screwmesh/geom/rigid_transform.h"
 #include "screwmesh/geom/screw.h"
+#include "screwmesh/pipeline/solid.h"
 
 namespace screwmesh::pipeline {
 
@@ -37,14 +38,12 @@ using Task = std::variant<PositionsTask, RelativeScrewsTask, LineDisplacementTas
 // One kind of task: its name in a spec and in report.json, and the solids it can make.
 struct TaskKind {
   std::string_view name;
-  std::vector<std::string_view> solids;          // every solid this kind can make, in spec order
-  std::vector<std::string_view> default_solids;  // made when the spec names none
+  std::vector<Solid> solids;          // every solid this kind can make, in spec order
+  std::vector<Solid> default_solids;  // made when the spec names none
 };
 
 // The task kinds, in the order of the Task variant.
 const std::vector<TaskKind>& task_kinds();
-// Every solid a job can make (the union of the kinds' solids), in spec order.
-const std::vector<std::string_view>& solid_names();
 // The kind named `name`, or nullptr when no kind is; its index is that of its Task alternative.
 const TaskKind* find_task_kind(std::string_view name);
 // The kind of t (task_kinds()[t.index()]).

@@ -7,10 +7,11 @@
 namespace screwmesh::raytrace {
 
 // Writes `image` to `path` atomically: a temporary name in the same folder, then rename, so that
-// a failure leaves no partial file. Throws std::runtime_error naming the path on failure.
+// a failure leaves no partial file. Throws core::OutputError naming the path on failure.
 void write_png(const Image& image, const std::filesystem::path& path);
 
 // Reads an 8-bit RGB or RGBA PNG (other formats converted by libpng); has_alpha tells which.
+// Throws core::InputError naming the path when it is no readable PNG.
 Image read_png(const std::filesystem::path& path);
 
 }  // namespace screwmesh::raytrace

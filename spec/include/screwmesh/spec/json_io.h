@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "screwmesh/geom/finite_screw.h"
-#include "screwmesh/core/input_error.h"
+#include "screwmesh/core/error.h"
 #include "screwmesh/geom/screw.h"
 
 namespace screwmesh::spec {

@@ -6,7 +6,7 @@
 
 namespace screwmesh::mesh {
 
-// solid minus the union of cutters; all valid closed solids (mm). Throws std::runtime_error when
+// solid minus the union of cutters; all valid closed solids (mm). Throws core::Error (internal) when
 // corefinement cannot produce a manifold result.
 core::TriangleMesh mesh_difference(const core::TriangleMesh& solid,
                                    const std::vector<core::TriangleMesh>& cutters);

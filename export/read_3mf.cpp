@@ -1,10 +1,12 @@
 #include "read_3mf.h"
 
+#include <algorithm>
 #include <map>
+#include <optional>
 
 #include "read_zip_entry.h"
 #include "threemf_model.h"
-#include "xml_tags.h"
+#include "xml_elements.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/core/part.h"
 
@@ -15,20 +17,28 @@ namespace {
 constexpr std::string_view kModelRelationship = "http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel";
 constexpr int kMaxNesting = 32;  // components within components
 
+// The target of the package's first 3D model relationship, its leading slashes dropped.
+class ModelRelationship final : public XmlHandler {
+ public:
+  void start(std::string_view name, const XmlAttributes& a) override {
+    if (name != "Relationship" || a["Type"] != kModelRelationship) return;
+    if (const auto t = a["Target"]) target_ = std::string(t->substr(std::min(t->find_first_not_of('/'), t->size())));
+  }
+  void end(std::string_view) override {}
+  bool wants_more() const override { return !target_; }
+  const std::optional<std::string>& target() const { return target_; }
+
+ private:
+  std::optional<std::string> target_;
+};
+
 // The zip entry name of the 3D model part: the target of the package's 3D model relationship.
-std::string model_part_name(ZipInMemory& zip, std::uint64_t& budget) {
+std::string model_part_name(ZipInMemory& zip, std::uint64_t& budget, const std::string& where) {
   const auto rels = zip.read("_rels/.rels", budget);
   if (!rels) return "3D/3dmodel.model";
-  std::size_t at = 0;
-  while (const auto tag = next_tag(*rels, at)) {
-    if (tag->name != "Relationship" || tag->is_end || xml_attribute(tag->text, "Type") != kModelRelationship) continue;
-    if (const auto target = xml_attribute(tag->text, "Target")) {
-      std::string_view t = *target;
-      while (t.starts_with('/')) t.remove_prefix(1);
-      return xml_decoded(t);
-    }
-  }
-  return "3D/3dmodel.model";
+  ModelRelationship r;
+  if (const auto why = stream_xml(*rels, r)) throw core::InputError(where, "3MF relationships (_rels/.rels): " + *why);
+  return r.target().value_or("3D/3dmodel.model");
 }
 
 // Instancing the objects: triangle and vertex counts per object with its components (memoised),
@@ -84,7 +94,7 @@ geom::Vec3 colour_of(const ThreeMfModel& m, const ThreeMfObject& o) {
 std::vector<core::Part> read_3mf(std::string_view bytes, const std::string& where, const ReadLimits& limits) {
   ZipInMemory zip(bytes, where);
   std::uint64_t budget = limits.inflated_bytes;
-  const std::string part_name = model_part_name(zip, budget);
+  const std::string part_name = model_part_name(zip, budget, where);
   const auto text = zip.read(part_name, budget);
   if (!text) throw core::InputError(where, "the 3MF package has no model part '" + part_name + "'");
   const ThreeMfModel model = parse_3mf_model(*text, where, limits);

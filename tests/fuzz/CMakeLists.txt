@@ -50,7 +50,7 @@ set_tests_properties(fuzz.json_inputs PROPERTIES TIMEOUT 120)
 # The mesh readers behind `screwmesh check` (issue 19): the same sources as screwmesh_export's
 # readers, with libzip (3MF) and nlohmann-json (glb) as the export library uses them.
 set(mesh_reader_sources read_mesh_bytes read_stl read_ply ply_header read_obj read_glb gltf_accessor read_3mf
-    read_zip_entry threemf_model xml_tags read_text weld_vertices millimetres_per_3mf_unit)
+    read_zip_entry threemf_model xml_elements read_text weld_vertices millimetres_per_3mf_unit)
 list(TRANSFORM mesh_reader_sources PREPEND ${PROJECT_SOURCE_DIR}/export/)
 list(TRANSFORM mesh_reader_sources APPEND .cpp)
 set(mesh_fuzz_exe ${CMAKE_BINARY_DIR}/bin/fuzz_mesh_readers)
@@ -58,7 +58,7 @@ add_custom_command(OUTPUT ${mesh_fuzz_exe}
   COMMAND ${SCREWMESH_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
           -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/export -I${PROJECT_SOURCE_DIR}/export/include
           -I${PROJECT_SOURCE_DIR}/core/include -I${PROJECT_SOURCE_DIR}/geom/include -I${eigen_include}
-          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mesh_readers.cpp ${mesh_reader_sources} -lzip -o ${mesh_fuzz_exe}
+          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mesh_readers.cpp ${mesh_reader_sources} -lzip -lexpat -o ${mesh_fuzz_exe}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mesh_readers.cpp ${mesh_reader_sources}
   COMMENT "Building the mesh readers' libFuzzer target with clang++"
   VERBATIM)

@@ -12,6 +12,7 @@ add_dependencies(screwmesh_bench screwmesh)
 # The renderer's benchmark replays its rays through the internal headers beside its sources.
 target_link_libraries(screwmesh_bench PRIVATE screwmesh_raytrace)
 target_include_directories(screwmesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/raytrace)
-# bench_synth_json times the synth subcommand's computation (the Python module's baseline).
+# bench_synth_json times the synth subcommand's computation (the Python module's baseline); bench_step reads
+# the default spec with it.
 target_link_libraries(screwmesh_bench PRIVATE screwmesh_spec)
 target_link_libraries(screwmesh_bench PRIVATE screwmesh_mesh screwmesh_export screwmesh_cad)

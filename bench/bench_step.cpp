@@ -15,7 +15,7 @@
 #include "screwmesh/cad/step_writer.h"
 #include "screwmesh/geom/link_design_search.h"
 #include "screwmesh/geom/link_solid.h"
-#include "run_spec.h"
+#include "screwmesh/spec/run_spec.h"
 #include "screwmesh/pipeline/build_model.h"
 
 namespace {
@@ -55,7 +55,7 @@ BENCHMARK(BM_StepOfDefaultLinks)->Unit(benchmark::kMillisecond);
 const pipeline::Model& default_model() {
   static const pipeline::Model m = [] {
     std::ifstream in(std::string(SCREWMESH_SOURCE_DIR) + "/samples/default.json");
-    pipeline::Job job = cli::parse_run_spec(nlohmann::json::parse(in)).job;
+    pipeline::Job job = spec::parse_run_spec(nlohmann::json::parse(in)).job;
     job.model.solids = {pipeline::Solid::tetrahedron, pipeline::Solid::clearance_coupon, pipeline::Solid::kit};
     return pipeline::build_model(job.task, job.model);
   }();

@@ -24,6 +24,7 @@ set(fuzz_sources
   ${PROJECT_SOURCE_DIR}/spec/generator_combination_json.cpp
   ${PROJECT_SOURCE_DIR}/spec/read_task.cpp
   ${PROJECT_SOURCE_DIR}/pipeline/task.cpp
+  ${PROJECT_SOURCE_DIR}/pipeline/solid.cpp
   ${PROJECT_SOURCE_DIR}/export/mesh_format.cpp
   ${PROJECT_SOURCE_DIR}/raytrace/camera.cpp
   ${PROJECT_SOURCE_DIR}/raytrace/figure_format.cpp

@@ -37,6 +37,11 @@ JobOutcome run_spec_json(const json& spec_json, const std::string& spec_name, co
   // it: say why on standard error too (report.json "print" has the numbers).
   if (files.model.report.print && !files.model.report.print->refusal.empty())
     std::cerr << "screwmesh: warning: print: " << files.model.report.print->refusal << '\n';
+  if (const auto& kit = files.model.report.kit; kit && !kit->refusal.empty())
+    std::cerr << "screwmesh: warning: kit: " << kit->refusal << '\n';
+  else if (kit && !kit->support_needed.empty())
+    std::cerr << "screwmesh: warning: kit: written as asked (kit_allow_support), but these links need support: "
+              << kit->support_needed << '\n';
   o.outputs = files.meshes.size();
   o.figures = files.figures.size();
   return o;

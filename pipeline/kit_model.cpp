@@ -133,7 +133,10 @@ KitModel attempt(const geom::BennettLinkage& linkage, const geom::LinkSizes& bol
       why += (why.empty() ? "" : ", ") + p.name + " (" + std::string(mesh::verdict_name(r.parts.back().verdict)) + ")";
     m.parts.push_back(std::move(p));
   }
-  if (!why.empty()) {
+  if (why.empty()) return m;
+  if (options.kit_allow_support) {
+    r.support_needed = why;
+  } else {
     r.refusal = "not every link prints alone without support: " + why;
     m.parts.clear();
     m.exact.clear();
@@ -151,16 +154,16 @@ KitModel kit_model(const geom::BennettLinkage& linkage, const geom::LinkSizes& s
   // Each link first on its boss; a link that does not print free alone is turned over, onto its
   // ring, and the design certified again with its keels the other way.
   std::array<bool, 4> flipped{};
-  for (int round = 0; round < 2; ++round) {
-    const bool last = round == 1;
-    m = attempt(linkage, bolted, design, flipped, options, h);
-    if (!m.report.refusal.empty() && m.report.parts.empty()) return m;
-    bool again = false;
-    for (std::size_t i = 0; i < m.report.parts.size(); ++i)
-      if (m.report.parts[i].verdict != mesh::PrintVerdict::free) flipped[i] = !flipped[i], again = true;
-    if (!again || last) return m;
-  }
-  return m;
+  m = attempt(linkage, bolted, design, flipped, options, h);
+  if (!m.report.full_turn) return m;
+  bool again = false;
+  for (std::size_t i = 0; i < m.report.parts.size(); ++i)
+    if (m.report.parts[i].verdict != mesh::PrintVerdict::free) flipped[i] = true, again = true;
+  if (!again) return m;
+  // Turned over, the design must be certified anew; where that fails, the first try's answer
+  // (which links need support) is the one to give.
+  KitModel turned = attempt(linkage, bolted, design, flipped, options, h);
+  return turned.report.full_turn && turned.report.refusal.empty() && turned.report.support_needed.empty() ? turned : m;
 }
 
 }  // namespace screwmesh::pipeline

@@ -58,6 +58,7 @@ json kit_json(const pipeline::KitReport& k) {
               {"parts", parts},
               {"written", k.refusal.empty()}};
   if (!k.refusal.empty()) out["refusal"] = k.refusal;
+  if (!k.support_needed.empty()) out["support_needed"] = k.support_needed;
   return out;
 }
 

@@ -41,7 +41,8 @@ json part_print_json(const mesh::PartPrintability& p) {
           {"overhang_over_part_mm2", p.overhang_over_part_mm2},
           {"fused_mm2", p.fused_mm2},
           {"sag_mm2", p.sag_mm2},
-          {"floating_islands", p.floating_islands}};
+          {"floating_islands", p.floating_islands},
+          {"overhanging_edges_mm", p.overhanging_edges_mm}};
 }
 
 json check_json(const std::vector<core::TriangleMesh>& meshes, const std::vector<std::string>& paths, bool print) {

@@ -194,6 +194,10 @@ pipeline::ModelOptions model_options(const json& j, const std::string& task_kind
     if (!j["kit_screw"].is_string()) throw InputError("kit_screw", "expected a string: M2.5, M3, M4 or M5");
     o.kit_screw = j["kit_screw"].get<std::string>();
   }
+  if (j.contains("kit_allow_support")) {
+    if (!j["kit_allow_support"].is_boolean()) throw InputError("kit_allow_support", "expected true or false");
+    o.kit_allow_support = j["kit_allow_support"].get<bool>();
+  }
   if (j.contains("mjcf_density_g_cm3")) o.mjcf_density_g_cm3 = positive(j["mjcf_density_g_cm3"], "mjcf_density_g_cm3");
   if (j.contains("mjcf_damping_nms")) o.mjcf_damping_nms = non_negative(j["mjcf_damping_nms"], "mjcf_damping_nms");
   if (j.contains("mjcf_friction_nm")) o.mjcf_friction_nm = non_negative(j["mjcf_friction_nm"], "mjcf_friction_nm");
@@ -205,7 +209,7 @@ pipeline::ModelOptions model_options(const json& j, const std::string& task_kind
 RunSpec parse_run_spec(const json& j) {
   check_keys(j, "", {"description", "task", "solids", "formats", "figures", "scale_mm", "thickness_mm",
                      "clearance_mm", "axial_clearance_mm", "chordal_error_mm", "assembly_angle_deg", "kit_screw",
-                     "mjcf_density_g_cm3", "mjcf_damping_nms", "mjcf_friction_nm"});
+                     "kit_allow_support", "mjcf_density_g_cm3", "mjcf_damping_nms", "mjcf_friction_nm"});
   RunSpec s;
   const json& task = require(j, "", "task");
   if (!task.is_object() || task.size() != 1) {

@@ -3,7 +3,10 @@
 # example 2 with the print solids, then slices print.3mf (when the printability analysis let it be
 # written; else it must be absent and the refusal on stderr), the clearance coupon and every part
 # file with PrusaSlicer and fails on any warning or error in its output; admesh checks print.stl
-# (nothing to fix, four parts).
+# (nothing to fix, four parts). The kit, written even where its links need support
+# (kit_allow_support), is sliced part by part twice more at 0.2 mm layers (the layers the
+# printability analysis assumes), supports off and PrusaSlicer's auto supports on: no warning, and
+# the slicer extrudes support under a part exactly when the analysis' verdict is "needs support".
 # Usage: slice_print.sh SCREWMESH_EXE SOURCE_DIR. Skipped (77) without prusa-slicer, except on CI,
 # where scripts/setup has installed it and the test must run.
 set -uo pipefail
@@ -23,10 +26,12 @@ clean_line='^(\[[^]]*\] \[0x[0-9a-f]+\] \[trace\] +Initializing StaticPrintConfi
 # A Prusa i3 MK3's bed and height, so that the sizes are checked against a real printer's.
 printer=(--bed-shape 0x0,250x0,250x210,0x210 --max-print-height 210)
 
+# slice FILE [SLICER OPTION...]: G-code into $work/out.gcode, kept for the caller until the next slice.
 slice() {
   local file=$1 log=$work/slice.log start end
+  shift
   start=$(date +%s%N)
-  prusa-slicer --export-gcode "${printer[@]}" --output "$work/out.gcode" "$file" >"$log" 2>&1
+  prusa-slicer --export-gcode "${printer[@]}" "$@" --output "$work/out.gcode" "$file" >"$log" 2>&1
   local rc=$?
   end=$(date +%s%N)
   printf '  %-46s %4d ms\n' "${file#"$work"/}" $(((end - start) / 1000000))
@@ -35,13 +40,12 @@ slice() {
   noise=$(grep -Ev "$clean_line" "$log")
   [[ -z $noise ]] || fail "prusa-slicer on ${file#"$work"/}: $noise"
   [[ -s $work/out.gcode ]] || fail "no G-code for $file"
-  rm -f "$work/out.gcode"
 }
 
 for sample in default run_perez_gracia_example2; do
   spec=$work/$sample.json out=$work/$sample
-  jq '.solids = ["cylindroid", "tetrahedron", "links", "print", "clearance-coupon"] | .formats = ["stl", "3mf"]
-      | .figures = []' "$src/samples/$sample.json" >"$spec"
+  jq '.solids = ["cylindroid", "tetrahedron", "links", "print", "clearance-coupon", "kit"] | .formats = ["stl", "3mf"]
+      | .figures = [] | .kit_allow_support = true' "$src/samples/$sample.json" >"$spec"
   "$exe" run "$spec" --out "$out" >"$work/run.log" 2>&1 || { fail "screwmesh run $sample: $(grep -m1 'error' "$work/run.log")"; continue; }
   # A print that the printability analysis refuses is not written: report.json and stderr say why.
   print=$(jq -r '.print.written' "$out/report.json")
@@ -58,7 +62,24 @@ for sample in default run_perez_gracia_example2; do
   for f in "$out"/*.3mf "$out"/print.stl; do
     [[ -f $f && $(basename "$f") != assembly* ]] && slice "$f"
   done
-  for need in clearance-coupon.3mf tetrahedron.3mf link-1.3mf; do
+  # The kit: each part alone, 0.2 mm layers, supports off, then auto supports: support extruded
+  # exactly under the parts the analysis says need it.
+  [[ $(jq -r '.kit.written' "$out/report.json") == true ]] || fail "$sample: no kit ($(jq -r '.kit.refusal' "$out/report.json"))"
+  for i in 1 2 3 4; do
+    f=$out/kit-link-$i.3mf
+    [[ -f $f ]] || continue
+    slice "$f" --layer-height 0.2 --first-layer-height 0.2
+    slice "$f" --layer-height 0.2 --first-layer-height 0.2 --support-material
+    supports=$(grep -c '^;TYPE:Support material' "$work/out.gcode")
+    verdict=$(jq -r ".kit.parts[$((i - 1))].verdict" "$out/report.json")
+    echo "    kit-link-$i: analysis \"$verdict\", PrusaSlicer's auto supports: $supports support runs"
+    case $verdict in
+      free) [[ $supports == 0 ]] || fail "$sample: the analysis finds kit-link-$i free, PrusaSlicer supports it" ;;
+      "needs support") [[ $supports != 0 ]] || fail "$sample: the analysis says kit-link-$i needs support, PrusaSlicer adds none" ;;
+      *) fail "$sample: kit-link-$i: verdict $verdict" ;;
+    esac
+  done
+  for need in clearance-coupon.3mf tetrahedron.3mf link-1.3mf kit-link-1.3mf; do
     [[ -f $out/$need ]] || fail "$sample: no $need"
   done
   [[ $print == true ]] || continue

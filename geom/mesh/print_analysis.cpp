@@ -20,6 +20,7 @@
 #include "screwmesh/core/error.h"
 #include "screwmesh/geom/vec.h"
 #include "screwmesh/mesh/layer_islands.h"
+#include "screwmesh/mesh/overhanging_edges.h"
 
 namespace screwmesh::mesh {
 namespace {
@@ -257,7 +258,8 @@ PrintVerdict verdict_of(const std::vector<PartPrintability>& parts) {
   PrintVerdict v = PrintVerdict::free;
   for (const auto& p : parts) {
     if (p.fused_mm2 + p.sag_mm2 > kAreaThreshold) return PrintVerdict::fused;
-    if (p.overhang_over_bed_mm2 + p.overhang_over_part_mm2 > kAreaThreshold || p.floating_islands > 0)
+    if (p.overhang_over_bed_mm2 + p.overhang_over_part_mm2 > kAreaThreshold || p.floating_islands > 0 ||
+        p.overhanging_edges_mm > kEdgeThreshold)
       v = PrintVerdict::needs_support;
   }
   return v;
@@ -299,6 +301,7 @@ PrintAnalysis analyze(const std::vector<core::TriangleMesh>& parts, const PrintA
     const LayerIslands islands = layer_islands(parts[p], bed, o.layer_height, o.pixel);
     r.floating_islands = islands.count;
     r.lowest_island_z = islands.lowest_z;
+    r.overhanging_edges_mm = overhanging_edge_length(parts[p], bed, o.overhang_deg);
   }
   out.min_gap_mm = least_gap(parts);
   out.verdict = verdict_of(out.parts);

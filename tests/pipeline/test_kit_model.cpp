@@ -2,7 +2,9 @@
 // of materials; hardware too large for the links refused by name.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <string>
 
 #include "screwmesh/core/error.h"
 #include "screwmesh/mesh/mesh_validity.h"
@@ -33,29 +35,47 @@ ModelOptions kit_only() {
   return o;
 }
 
-// Both samples' kits: each link printed alone with no support, the hardware turning free.
+ModelOptions kit_allowing_support() {
+  ModelOptions o = kit_only();
+  o.kit_allow_support = true;
+  return o;
+}
+
+// Both samples' kits, certified with the hardware turning free, each link printed alone on a face.
+// Where a link's keels meet in ridges rising less steeply than 45°, it needs support (PrusaSlicer
+// 2.5's auto supports agree, part for part: ctest slice_print): the default sample's links 1, 3
+// and 4, all four of example 2's. Such a kit is refused unless kit_allow_support, which writes it
+// and names those links.
 class KitOfSample : public ::testing::TestWithParam<int> {};
 
-TEST_P(KitOfSample, EachLinkPrintsAloneWithNoSupportAndTheHardwareTurnsFree) {
-  const Model m = build_model(GetParam() == 0 ? tsai_roth_task() : example_2(), kit_only());
+TEST_P(KitOfSample, TheHardwareTurnsFreeAndTheLinksNeedingSupportAreNamed) {
+  const RelativeScrewsTask task = GetParam() == 0 ? tsai_roth_task() : example_2();
+  const Model m = build_model(task, kit_allowing_support());
   ASSERT_TRUE(m.report.kit);
   const KitReport& k = *m.report.kit;
   ASSERT_EQ(k.refusal, "");
   EXPECT_TRUE(k.full_turn) << "certified with heads, washers and nuts as pieces";
   EXPECT_GE(k.min_clearance_mm, 0.3);
   ASSERT_EQ(m.parts.size(), 4u);
+  const std::array<bool, 4> needs = GetParam() == 0 ? std::array{true, false, true, true} : std::array{true, true, true, true};
+  std::string named;
   for (int i = 0; i < 4; ++i) {
     const core::Part& p = m.parts[std::size_t(i)];
     EXPECT_EQ(p.name, "kit-link-" + std::to_string(i + 1));
     EXPECT_TRUE(mesh::check_mesh(p.mesh).valid) << p.name;
-    // The project's analysis of the part as written (on the bed): free, on a face of ≥ 10 mm².
+    // The project's analysis of the part as written (on the bed), as the report gives it: on a
+    // face of ≥ 10 mm², no facet steeper than 45°, no island; support only for the ridges.
     const mesh::PrintAnalysis a = mesh::analyze_print(p.mesh);
-    EXPECT_EQ(a.verdict, mesh::PrintVerdict::free) << p.name;
+    EXPECT_EQ(a.verdict, k.parts.at(std::size_t(i)).verdict) << p.name;
+    EXPECT_EQ(a.verdict == mesh::PrintVerdict::needs_support, needs[std::size_t(i)]) << p.name;
+    EXPECT_EQ(a.parts.at(0).overhanging_edges_mm > mesh::kEdgeThreshold, needs[std::size_t(i)]) << p.name;
     EXPECT_GE(a.parts.at(0).bed_contact_mm2, 10.0) << p.name;
     EXPECT_EQ(a.parts.at(0).floating_islands, 0) << p.name;
     EXPECT_EQ(a.parts.at(0).overhang_over_bed_mm2, 0.0) << p.name;
     EXPECT_EQ(a.parts.at(0).fused_mm2 + a.parts.at(0).sag_mm2, 0.0) << p.name;
+    if (needs[std::size_t(i)]) named += (named.empty() ? "" : ", ") + p.name + " (needs support)";
   }
+  EXPECT_EQ(k.support_needed, named);
   // ISO 4762 M3 through two bosses, three 0.5 mm washers and a 4 mm nut, two pitches beyond.
   ASSERT_EQ(k.bill_of_materials.size(), 3u);
   EXPECT_EQ(k.bill_of_materials[0].size, "M3");
@@ -64,6 +84,13 @@ TEST_P(KitOfSample, EachLinkPrintsAloneWithNoSupportAndTheHardwareTurnsFree) {
   EXPECT_EQ(k.bill_of_materials[2].count, 4);
   EXPECT_DOUBLE_EQ(k.washer_gap_mm, 0.5);
   EXPECT_DOUBLE_EQ(k.hole_diameter_mm, 3.4);
+
+  // Without kit_allow_support the same kit is not written, and the refusal names the same links.
+  const Model refused = build_model(task, kit_only());
+  ASSERT_TRUE(refused.report.kit);
+  EXPECT_EQ(refused.report.kit->refusal, "not every link prints alone without support: " + named);
+  EXPECT_TRUE(refused.parts.empty());
+  EXPECT_EQ(refused.report.kit->parts.size(), 4u) << "the analysis of each link stays in the report";
 }
 
 INSTANTIATE_TEST_SUITE_P(TsaiRothAndExample2, KitOfSample, ::testing::Values(0, 1));

@@ -20,6 +20,7 @@ struct ModelOptions {
   double axial_clearance_mm = 0.3;  // axial gap between the two links at a joint, and pin head
   double chordal_error_mm = 0.05;   // tessellation tolerance
   std::string kit_screw = "M3";     // the kit's metric screws (geom::kit_hardware)
+  bool kit_allow_support = false;   // write a kit whose links need support, saying which (else refuse it)
   double mjcf_density_g_cm3 = 1.24;  // solid mjcf: the links' material (PLA), g/cm³
   double mjcf_damping_nms = 2e-5;    // solid mjcf: every joint's viscous damping, N·m·s/rad
   double mjcf_friction_nm = 0.0;     // solid mjcf: every joint's dry friction, N·m

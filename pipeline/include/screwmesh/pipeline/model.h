@@ -63,6 +63,7 @@ struct KitReport {
   std::size_t designs_tried = 0;        // 0: the print-in-place design served
   std::vector<mesh::PrintAnalysis> parts;  // per link, printed alone
   std::string refusal;                  // why no kit is written (empty when it is)
+  std::string support_needed;           // written with kit_allow_support: the links that need support
 };
 
 // The exact numbers of a job, in the input's length unit (report.json).

@@ -51,12 +51,12 @@
 //
 // Verdict of the input, by the overhang classification alone (the least gap does not enter it):
 // "fused" when a part's fused_mm2 + sag_mm2 exceeds kAreaThreshold (0.01 mm²); otherwise "needs
-// support" when a part's overhang_over_bed_mm2 + overhang_over_part_mm2 exceeds kAreaThreshold or
-// a part has a floating island; otherwise "free".
+// support" when a part's overhang_over_bed_mm2 + overhang_over_part_mm2 exceeds kAreaThreshold,
+// its overhanging_edges_mm exceeds kEdgeThreshold, or a part has a floating island; otherwise "free".
 //
 // Command line: `screwmesh check --print FILE...` adds to each file's entry "print": {"verdict":
 // "free" | "needs support" | "fused", "parts": [{"bed_contact_mm2", "overhang_over_bed_mm2",
-// "overhang_over_part_mm2", "fused_mm2", "sag_mm2", "floating_islands"}], "min_gap_mm": number or
+// "overhang_over_part_mm2", "fused_mm2", "sag_mm2", "floating_islands", "overhanging_edges_mm"}], "min_gap_mm": number or
 // null with one part}, the parts being the file's components as above ("print": null for a mesh
 // with an index out of range or a coordinate not finite); check's exit code does not depend on it.
 //
@@ -79,6 +79,7 @@ inline constexpr double kBedTolerance = 0.01;     // mm: a corner this close to 
 inline constexpr double kSampleSpacing = 0.25;    // mm: an overhang sub-triangle's longest edge, at most
 inline constexpr int kMaxSubdivisions = 64;       // …but a facet is split into no more than 64² of them
 inline constexpr double kAreaThreshold = 0.01;    // mm²: less than this of a class is no finding
+inline constexpr double kEdgeThreshold = 0.1;     // mm: less than this of overhanging edges is no finding
 
 // Lengths in mm, angles in degrees.
 struct PrintAnalysisOptions {
@@ -97,6 +98,10 @@ struct PartPrintability {
   double fused_mm2 = 0.0;               // < fuse_gap above another part
   double sag_mm2 = 0.0;                 // fuse_gap … sag_gap above another part
   int floating_islands = 0;
+  // The length of the edges that lay a layer's outline out on air beyond a 45° step although
+  // neither facet of the edge is an overhang (overhanging_edges.h): a keel's ridge rising less
+  // steeply than 45°, a keel's tip.
+  double overhanging_edges_mm = 0.0;
   // The bottom of the layer whose slice first shows the lowest island (bed + k·layer_height, at
   // most one layer below the island's lowest point); infinite without an island.
   double lowest_island_z = std::numeric_limits<double>::infinity();

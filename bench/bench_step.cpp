@@ -57,6 +57,7 @@ const pipeline::Model& default_model() {
     std::ifstream in(std::string(SCREWMESH_SOURCE_DIR) + "/samples/default.json");
     pipeline::Job job = spec::parse_run_spec(nlohmann::json::parse(in)).job;
     job.model.solids = {pipeline::Solid::tetrahedron, pipeline::Solid::clearance_coupon, pipeline::Solid::kit};
+    job.model.kit_allow_support = true;
     return pipeline::build_model(job.task, job.model);
   }();
   return m;

@@ -11,7 +11,7 @@ command -v freecadcmd >/dev/null 2>&1 || { echo "freecadcmd is not installed: sk
 command -v jq >/dev/null 2>&1 || { echo "jq is not installed (scripts/setup installs it)"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-jq '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004' \
+jq '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004 | .kit_allow_support = true' \
   "$src/samples/default.json" >"$work/spec.json"
 "$exe" run "$work/spec.json" --out "$work/out" >"$work/run.log" 2>&1 || { echo "FAIL: screwmesh run: $(cat "$work/run.log")"; exit 1; }
 cat >"$work/check.py" <<PY

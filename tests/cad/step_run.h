@@ -25,6 +25,7 @@ inline std::string step_spec() {
   j["solids"] = {"links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"};
   j["formats"] = {"stl", "step"};
   j["figures"] = nlohmann::json::array();
+  j["kit_allow_support"] = true;  // the kit needs support today (README): its STEP is checked all the same
   // At the default 0.05 mm the bars' inscribed polygons (13 sides) hold 3 % less than the circle:
   // 0.004 mm brings every mesh within 0.2 % of its exact solid, under the 0.5 % the check allows.
   j["chordal_error_mm"] = 0.004;

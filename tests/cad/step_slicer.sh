@@ -12,7 +12,7 @@ for tool in prusa-slicer jq; do
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-jq '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004' \
+jq '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004 | .kit_allow_support = true' \
   "$src/samples/default.json" >"$work/spec.json"
 "$exe" run "$work/spec.json" --out "$work/out" >"$work/run.log" 2>&1 || { echo "FAIL: screwmesh run: $(cat "$work/run.log")"; exit 1; }
 # One value of `prusa-slicer --info FILE`.

@@ -118,7 +118,9 @@ void StepFiles::EverySolidIsValidClosedAndMadeOfPlanesCylindersAndCones() {
     const FaceKinds k = face_kinds(s);
     EXPECT_EQ(k.other, 0) << part << ": a face neither plane, cylinder, cone, sphere nor ruled (a triangulation or a spline)";
     const bool kit = part.rfind("kit-", 0) == 0;
-    if (!kit) EXPECT_EQ(k.ruled + k.sphere, 0) << part << ": only the kit's keels make oblique cones and balls";
+    if (!kit) {
+      EXPECT_EQ(k.ruled + k.sphere, 0) << part << ": only the kit's keels make oblique cones and balls";
+    }
     if (kit) {
       // The boss and the ring outside and in their holes, and the bar's rods are cylinders (the
       // mesh has polygons there); the planes are the keels' flanks and flat, the ends and the

@@ -81,7 +81,7 @@ TEST(StepHulls, ARodWithAKeelSquareToItIsATeardropPrism) {
   expect_hull(h, "teardrop");
   // Its section: the circle's 2π − 2w arc and the two tangents, w = acos(r / d).
   const double w = std::acos(3.0 / 4.2), area = 3.0 * 3.0 * (M_PI - w) + 3.0 * 4.2 * std::sin(w);
-  EXPECT_NEAR(cad::exact_volume({"teardrop", {{}, {}, {}, {h}}}), 4 * area, 1e-7 * area);
+  EXPECT_NEAR(cad::exact_volume({"teardrop", {{}, {}, {}, {h}, {}}}), 4 * area, 1e-7 * area);
 }
 
 TEST(StepHulls, ARodWithAKeelCutFlatIsATruncatedTeardropPrism) {

@@ -31,6 +31,7 @@ set_tests_properties(report_browser PROPERTIES TIMEOUT 600)
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
 # The repository stands alone: no file names a path or document outside it (docs/cli.md …).
 add_test(NAME self_contained COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_self_contained.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture_graph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.sh ${PROJECT_SOURCE_DIR})
 # The README's table of what the samples produce is what they produce (scripts/sample-table).
 add_test(NAME readme_samples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_samples.sh
          $<TARGET_FILE:screwmesh> ${PROJECT_SOURCE_DIR})

@@ -73,8 +73,18 @@ TEST_P(ReadBackAsBefore, PartsCountsBoxesColoursAndNames) {
     const std::span<const core::Part> written = assembly ? std::span(parts) : std::span(parts).first(1);
     const auto path = dir / ((assembly ? "assembly" : "cube-1") + std::string(export_::extension(f)));
     export_::write_mesh(written, path, f);
-    const auto before = read_by_assimp(path, f);
+    auto before = read_by_assimp(path, f);
     const auto now = export_::import_parts(path);
+    // A format that keeps no parts is read as one: assimp gives an ASCII STL's solids apart (one
+    // per part, as written), screwmesh's reader one part of them all, named after the file.
+    if (!export_::keeps_parts(f) && before.size() > 1) {
+      Before all = before.front();
+      for (std::size_t i = 1; i < before.size(); ++i) {
+        all.triangles += before[i].triangles, all.vertices += before[i].vertices;
+        all.box.lo = all.box.lo.cwiseMin(before[i].box.lo), all.box.hi = all.box.hi.cwiseMax(before[i].box.hi);
+      }
+      before = {all};
+    }
     ASSERT_EQ(now.size(), before.size());
     for (std::size_t i = 0; i < now.size(); ++i) {
       SCOPED_TRACE(now[i].name);

@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 
-#include <Eigen/LU>
 
 namespace screwmesh::geom {
 namespace {
@@ -16,6 +15,37 @@ struct Simplex {
   std::array<Vec3, 4> point;
   int size = 0;
 };
+
+// The weights mu (of the edges e_k = p_k − p_0) of the point of the face's affine hull nearest
+// the origin: the normal equations (Eᵀ E) mu = −Eᵀ p_0, solved in closed form for one, two or
+// three edges (fixed sizes: this is the inner loop of every certified sweep). False when the face
+// is degenerate (its Gram determinant below rounding of its entries): its sub-faces cover it.
+bool affine_weights(const std::array<Vec3, 3>& e, int edges, const Vec3& p0, Eigen::Vector3d& mu) {
+  constexpr double kRank = 1e-12;  // relative determinant below which the edges are dependent
+  if (edges == 1) {
+    const double g = e[0].squaredNorm();
+    if (!(g > 0.0)) return false;
+    mu[0] = -e[0].dot(p0) / g;
+    return true;
+  }
+  if (edges == 2) {
+    const double g00 = e[0].squaredNorm(), g11 = e[1].squaredNorm(), g01 = e[0].dot(e[1]);
+    const double det = g00 * g11 - g01 * g01;
+    if (!(det > kRank * g00 * g11)) return false;
+    const double r0 = -e[0].dot(p0), r1 = -e[1].dot(p0);
+    mu[0] = (r0 * g11 - r1 * g01) / det;
+    mu[1] = (r1 * g00 - r0 * g01) / det;
+    return true;
+  }
+  // Three edges span space: E mu = −p_0 directly (Cramer, by triple products).
+  const Vec3 c12 = e[1].cross(e[2]);
+  const double det = e[0].dot(c12);
+  if (!(std::abs(det) > std::sqrt(kRank) * e[0].norm() * e[1].norm() * e[2].norm())) return false;
+  mu[0] = -p0.dot(c12) / det;
+  mu[1] = -e[0].dot(p0.cross(e[2])) / det;
+  mu[2] = -e[0].dot(e[1].cross(p0)) / det;
+  return true;
+}
 
 // The point of the convex hull of s nearest the origin; s shrinks to the face that holds it.
 // Each face's nearest point in its affine hull counts when its barycentric weights are ≥ 0;
@@ -33,19 +63,17 @@ Vec3 nearest_to_origin(Simplex& s) {
     Vec3 x = p0;
     bool inside = true;
     if (n > 1) {
-      // Fixed maximum sizes: no allocation in the inner loop of the sweep.
-      using Edges = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3>;
-      using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
-      using Weights = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
-      Edges e(3, n - 1);
-      for (int k = 1; k < n; ++k) e.col(k - 1) = s.point[idx[k]] - p0;
-      const Gram g = e.transpose() * e;
-      const Eigen::FullPivLU<Gram> lu(g);
-      if (lu.rank() < n - 1) continue;  // a degenerate face: its sub-faces cover it
-      const Weights mu = lu.solve(Weights(-(e.transpose() * p0)));
-      const double lambda0 = 1.0 - mu.sum();
-      inside = lambda0 >= -1e-12 && (mu.array() >= -1e-12).all();
-      x = p0 + e * mu;
+      std::array<Vec3, 3> e;
+      for (int k = 1; k < n; ++k) e[k - 1] = s.point[idx[k]] - p0;
+      Eigen::Vector3d mu = Eigen::Vector3d::Zero();
+      if (!affine_weights(e, n - 1, p0, mu)) continue;
+      double lambda0 = 1.0;
+      for (int k = 0; k < n - 1; ++k) {
+        lambda0 -= mu[k];
+        inside = inside && mu[k] >= -1e-12;
+        x += mu[k] * e[k];
+      }
+      inside = inside && lambda0 >= -1e-12;
     }
     if (inside && x.squaredNorm() < best) {
       best = x.squaredNorm();

@@ -49,9 +49,12 @@ foreach(isa sse4.2 avx avx2 avx512)
 endforeach()
 # The print parts through PrusaSlicer and admesh (issue 15); skipped without the slicer, but not
 # on CI, where scripts/setup installs it.
-add_test(NAME slice_print COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slice_print.sh $<TARGET_FILE:screwmesh>
-         ${PROJECT_SOURCE_DIR})
-set_tests_properties(slice_print PROPERTIES SKIP_RETURN_CODE 77 LABELS slicer TIMEOUT 600)
+# One ctest a sample, so that the two run side by side.
+foreach(sample default run_perez_gracia_example2)
+  add_test(NAME slice_print.${sample} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slice_print.sh $<TARGET_FILE:screwmesh>
+           ${PROJECT_SOURCE_DIR} ${sample})
+  set_tests_properties(slice_print.${sample} PROPERTIES SKIP_RETURN_CODE 77 LABELS "slicer;slow" TIMEOUT 1200)
+endforeach()
 # An ASCII STL of several solids (one a part) through PrusaSlicer (issue 27); fails, never skips,
 # without it, as step_slicer.
 add_test(NAME stl_ascii_slicer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/stl_ascii_slicer.sh

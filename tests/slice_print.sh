@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
-# The print parts through a real slicer (issue 15): runs the default sample and Perez Gracia's
-# example 2 with the print solids, then slices print.3mf (when the printability analysis let it be
+# The print parts through a real slicer (issue 15): runs one sample (the default or Perez Gracia's
+# example 2: one ctest each) with the print solids, then slices print.3mf (when the printability analysis let it be
 # written; else it must be absent and the refusal on stderr), the clearance coupon and every part
-# file with PrusaSlicer and fails on any warning or error in its output; admesh checks print.stl
+# file but the kit's with PrusaSlicer and fails on any warning or error in its output; admesh checks print.stl
 # (nothing to fix, four parts). The kit, written even where its links need support
 # (kit_allow_support), is sliced part by part twice more at 0.2 mm layers (the layers the
 # printability analysis assumes), supports off and PrusaSlicer's auto supports on: no warning, and
 # the slicer extrudes support under a part exactly when the analysis' verdict is "needs support".
-# Usage: slice_print.sh SCREWMESH_EXE SOURCE_DIR. Skipped (77) without prusa-slicer, except on CI,
-# where scripts/setup has installed it and the test must run.
+# Usage: slice_print.sh SCREWMESH_EXE SOURCE_DIR SAMPLE (a spec of samples/, without .json).
+# Skipped (77) without prusa-slicer, except on CI, where scripts/setup has installed it and the
+# test must run.
 set -uo pipefail
-exe=$1 src=$2
+exe=$1 src=$2 sample=$3
 if ! command -v prusa-slicer >/dev/null 2>&1; then
   [[ ${CI:-} == true ]] && { echo "prusa-slicer is missing on CI (scripts/setup installs it)"; exit 1; }
   echo "prusa-slicer not installed: skipped"; exit 77
@@ -42,11 +43,12 @@ slice() {
   [[ -s $work/out.gcode ]] || fail "no G-code for $file"
 }
 
-for sample in default run_perez_gracia_example2; do
-  spec=$work/$sample.json out=$work/$sample
+# The sample's run, its files sliced.
+check_sample() {
+  local spec=$work/$sample.json out=$work/$sample print report parts n supports verdict f i field need
   jq '.solids = ["cylindroid", "tetrahedron", "links", "print", "clearance-coupon", "kit"] | .formats = ["stl", "3mf"]
       | .figures = [] | .kit_allow_support = true' "$src/samples/$sample.json" >"$spec"
-  "$exe" run "$spec" --out "$out" >"$work/run.log" 2>&1 || { fail "screwmesh run $sample: $(grep -m1 'error' "$work/run.log")"; continue; }
+  "$exe" run "$spec" --out "$out" >"$work/run.log" 2>&1 || { fail "screwmesh run $sample: $(grep -m1 'error' "$work/run.log")"; return; }
   # A print that the printability analysis refuses is not written: report.json and stderr say why.
   print=$(jq -r '.print.written' "$out/report.json")
   case $print in
@@ -55,12 +57,13 @@ for sample in default run_perez_gracia_example2; do
       [[ ! -e $out/print.3mf && ! -e $out/print.stl ]] || fail "$sample: a refused print was written"
       grep -q '^screwmesh: warning: print: ' "$work/run.log" || fail "$sample: the refusal of the print is not on stderr"
       echo "$sample: no print ($(jq -r '.print.verdict' "$out/report.json")), the other parts sliced" ;;
-    *) fail "$sample: report.json has no print.written"; continue ;;
+    *) fail "$sample: report.json has no print.written"; return ;;
   esac
   echo "$sample:"
-  # Every part file (not the assembly, which stays in the world frame), print.stl too.
+  # Every part file (not the assembly, which stays in the world frame), print.stl too; the kit's
+  # below, at the layers its analysis assumes.
   for f in "$out"/*.3mf "$out"/print.stl; do
-    [[ -f $f && $(basename "$f") != assembly* ]] && slice "$f"
+    [[ -f $f && $(basename "$f") != assembly* && $(basename "$f") != kit-* ]] && slice "$f"
   done
   # The kit: each part alone, 0.2 mm layers, supports off, then auto supports: support extruded
   # exactly under the parts the analysis says need it.
@@ -82,7 +85,7 @@ for sample in default run_perez_gracia_example2; do
   for need in clearance-coupon.3mf tetrahedron.3mf link-1.3mf kit-link-1.3mf; do
     [[ -f $out/$need ]] || fail "$sample: no $need"
   done
-  [[ $print == true ]] || continue
+  [[ $print == true ]] || return
   [[ -f $out/print.3mf ]] || fail "$sample: no print.3mf"
   # admesh: the print's STL needs no repair (its exit code is always 0: read its report).
   report=$(admesh -e -d -v "$out/print.stl" 2>&1)
@@ -94,5 +97,7 @@ for sample in default run_perez_gracia_example2; do
   done
   parts=$(count "Number of parts")
   [[ ${parts:-0} == 4 ]] || fail "admesh: $sample print.stl has ${parts:-no} parts, not the 4 links"
-done
+}
+
+check_sample
 exit $status

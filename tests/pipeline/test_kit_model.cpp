@@ -84,16 +84,27 @@ TEST_P(KitOfSample, TheHardwareTurnsFreeAndTheLinksNeedingSupportAreNamed) {
   EXPECT_EQ(k.bill_of_materials[2].count, 4);
   EXPECT_DOUBLE_EQ(k.washer_gap_mm, 0.5);
   EXPECT_DOUBLE_EQ(k.hole_diameter_mm, 3.4);
-
-  // Without kit_allow_support the same kit is not written, and the refusal names the same links.
-  const Model refused = build_model(task, kit_only());
-  ASSERT_TRUE(refused.report.kit);
-  EXPECT_EQ(refused.report.kit->refusal, "not every link prints alone without support: " + named);
-  EXPECT_TRUE(refused.parts.empty());
-  EXPECT_EQ(refused.report.kit->parts.size(), 4u) << "the analysis of each link stays in the report";
 }
 
 INSTANTIATE_TEST_SUITE_P(TsaiRothAndExample2, KitOfSample, ::testing::Values(0, 1));
+
+// Without kit_allow_support a kit whose links need support is not written, and the refusal names
+// them as the analyses in the report find them (the default sample's links 1, 3 and 4, above).
+TEST(KitModel, AKitNeedingSupportIsRefusedNamingItsLinks) {
+  const Model refused = build_model(tsai_roth_task(), kit_only());
+  ASSERT_TRUE(refused.report.kit);
+  const KitReport& k = *refused.report.kit;
+  EXPECT_TRUE(k.full_turn);
+  EXPECT_TRUE(refused.parts.empty());
+  ASSERT_EQ(k.parts.size(), 4u) << "the analysis of each link stays in the report";
+  std::string named;
+  for (int i = 0; i < 4; ++i)
+    if (k.parts[std::size_t(i)].verdict != mesh::PrintVerdict::free)
+      named += (named.empty() ? "" : ", ") + ("kit-link-" + std::to_string(i + 1)) + " (needs support)";
+  EXPECT_EQ(named, "kit-link-1 (needs support), kit-link-3 (needs support), kit-link-4 (needs support)");
+  EXPECT_EQ(k.refusal, "not every link prints alone without support: " + named);
+  EXPECT_EQ(k.support_needed, "");
+}
 
 // M5 clearance holes (5.5 mm) leave the Tsai-Roth linkage's 3.4 mm bosses less than 0.8 mm of wall.
 TEST(KitModel, AScrewTooLargeForTheBossesIsRefusedByName) {

@@ -8,12 +8,10 @@
 set -uo pipefail
 exe=$1 src=$2
 command -v freecadcmd >/dev/null 2>&1 || { echo "freecadcmd is not installed: skipped"; exit 77; }
-command -v jq >/dev/null 2>&1 || { echo "jq is not installed (scripts/setup installs it)"; exit 1; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-jq '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004 | .kit_allow_support = true' \
-  "$src/samples/default.json" >"$work/spec.json"
-"$exe" run "$work/spec.json" --out "$work/out" >"$work/run.log" 2>&1 || { echo "FAIL: screwmesh run: $(cat "$work/run.log")"; exit 1; }
+. "$src/tests/default_sample_run.sh"
+require_tools jq
+run_default_sample "$exe" "$src" \
+  '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004 | .kit_allow_support = true'
 cat >"$work/check.py" <<PY
 import glob, os, Mesh, Part
 solids = {"assembly": 4, "print": 4, "clearance-coupon": 10}

@@ -7,14 +7,10 @@
 # (scripts/setup installs both).
 set -uo pipefail
 exe=$1 src=$2
-for tool in prusa-slicer jq; do
-  command -v $tool >/dev/null 2>&1 || { echo "$tool is not installed (scripts/setup installs it)"; exit 1; }
-done
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-jq '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004 | .kit_allow_support = true' \
-  "$src/samples/default.json" >"$work/spec.json"
-"$exe" run "$work/spec.json" --out "$work/out" >"$work/run.log" 2>&1 || { echo "FAIL: screwmesh run: $(cat "$work/run.log")"; exit 1; }
+. "$src/tests/default_sample_run.sh"
+require_tools prusa-slicer jq
+run_default_sample "$exe" "$src" \
+  '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004 | .kit_allow_support = true'
 # One value of `prusa-slicer --info FILE`.
 info() { grep -m1 "^$2 = " "$1" | sed 's/.* = *//'; }
 status=0

@@ -6,13 +6,9 @@
 # skips, without prusa-slicer or jq (scripts/setup installs both).
 set -uo pipefail
 exe=$1 src=$2
-for tool in prusa-slicer jq; do
-  command -v $tool >/dev/null 2>&1 || { echo "$tool is not installed (scripts/setup installs it)"; exit 1; }
-done
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-jq '.solids = ["links", "assembly"] | .formats = ["stl-ascii"] | .figures = []' "$src/samples/default.json" >"$work/spec.json"
-"$exe" run "$work/spec.json" --out "$work/out" >"$work/run.log" 2>&1 || { echo "FAIL: screwmesh run: $(cat "$work/run.log")"; exit 1; }
+. "$src/tests/default_sample_run.sh"
+require_tools prusa-slicer jq
+run_default_sample "$exe" "$src" '.solids = ["links", "assembly"] | .formats = ["stl-ascii"] | .figures = []'
 # One value of `prusa-slicer --info FILE`.
 info() { prusa-slicer --info "$1" 2>/dev/null | grep -m1 "^$2 = " | sed 's/.* = *//'; }
 status=0

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The print parts through a real slicer (issue 15): runs one sample (the default or Perez Gracia's
-# example 2: one ctest each) with the print solids, then slices print.3mf (when the printability analysis let it be
-# written; else it must be absent and the refusal on stderr), the clearance coupon and every part
-# file but the kit's with PrusaSlicer and fails on any warning or error in its output; admesh checks print.stl
-# (nothing to fix, four parts). The kit, written even where its links need support
-# (kit_allow_support), is sliced part by part twice more at 0.2 mm layers (the layers the
-# printability analysis assumes), supports off and PrusaSlicer's auto supports on: no warning, and
-# the slicer extrudes support under a part exactly when the analysis' verdict is "needs support".
+# The print parts through a real slicer (issue 15): runs one sample (the default or Perez
+# Gracia's example 2: one ctest each) with the print solids, then slices print.3mf (when the
+# printability analysis let it be written; else it must be absent and the refusal on stderr), the
+# clearance coupon and every part file but the kit's with PrusaSlicer and fails on any warning or
+# error in its output; admesh checks print.stl (nothing to fix, four parts). The kit, written even
+# where its links need support (kit_allow_support), is sliced part by part twice at 0.2 mm layers
+# (the layers the printability analysis assumes), supports off and PrusaSlicer's auto supports on:
+# no warning, and the slicer extrudes support under a part exactly when the analysis' verdict is
+# "needs support".
 # Usage: slice_print.sh SCREWMESH_EXE SOURCE_DIR SAMPLE (a spec of samples/, without .json).
 # Skipped (77) without prusa-slicer, except on CI, where scripts/setup has installed it and the
 # test must run.

@@ -17,8 +17,9 @@ if ! command -v prusa-slicer >/dev/null 2>&1; then
   [[ ${CI:-} == true ]] && { echo "prusa-slicer is missing on CI (scripts/setup installs it)"; exit 1; }
   echo "prusa-slicer not installed: skipped"; exit 77
 fi
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$src/tests/sample_run.sh"
+run_sample "$exe" "$src" "$sample" '.solids = ["cylindroid", "tetrahedron", "links", "print", "clearance-coupon", "kit"]
+  | .formats = ["stl", "3mf"] | .figures = [] | .kit_allow_support = true'
 status=0
 fail() { echo "FAIL: $*"; status=1; }
 
@@ -44,12 +45,9 @@ slice() {
   [[ -s $work/out.gcode ]] || fail "no G-code for $file"
 }
 
-# The sample's run, its files sliced.
+# The sample's files sliced.
 check_sample() {
-  local spec=$work/$sample.json out=$work/$sample print report parts n supports verdict f i field need
-  jq '.solids = ["cylindroid", "tetrahedron", "links", "print", "clearance-coupon", "kit"] | .formats = ["stl", "3mf"]
-      | .figures = [] | .kit_allow_support = true' "$src/samples/$sample.json" >"$spec"
-  "$exe" run "$spec" --out "$out" >"$work/run.log" 2>&1 || { fail "screwmesh run $sample: $(grep -m1 'error' "$work/run.log")"; return; }
+  local out=$work/out print report parts n supports verdict f i field need
   # A print that the printability analysis refuses is not written: report.json and stderr say why.
   print=$(jq -r '.print.written' "$out/report.json")
   case $print in

@@ -8,7 +8,7 @@
 set -uo pipefail
 exe=$1 src=$2
 command -v freecadcmd >/dev/null 2>&1 || { echo "freecadcmd is not installed: skipped"; exit 77; }
-. "$src/tests/default_sample_run.sh"
+. "$src/tests/sample_run.sh"
 require_tools jq
 run_default_sample "$exe" "$src" \
   '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004 | .kit_allow_support = true'

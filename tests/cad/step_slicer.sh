@@ -7,7 +7,7 @@
 # (scripts/setup installs both).
 set -uo pipefail
 exe=$1 src=$2
-. "$src/tests/default_sample_run.sh"
+. "$src/tests/sample_run.sh"
 require_tools prusa-slicer jq
 run_default_sample "$exe" "$src" \
   '.solids = ["links", "assembly", "tetrahedron", "clearance-coupon", "print", "kit"] | .formats = ["stl", "step"] | .figures = [] | .chordal_error_mm = 0.004 | .kit_allow_support = true'

@@ -44,8 +44,8 @@ TEST_F(RunSameBytes, EverySampleWritesTheSameBytesOnOneOrTwoThreadsAloneOrInABat
     const fs::path one = dir / ("one-" + s.stem().string()), two = dir / ("two-" + s.stem().string());
     const auto r1 = run_cli("run '" + s.string() + "' --threads 1 --out '" + one.string() + "'");
     ASSERT_EQ(r1.exit_code, 0) << r1.err;
-    // Alone on two threads: the default sample, whose run has the most parallel work (its
-    // certificate, its meshes' checks); the batch below runs every sample on two threads too.
+    // Alone on two threads: the default sample only, to keep the suite's time; the batch below
+    // runs every sample on two threads too.
     if (s.stem() == "default") {
       const auto r2 = run_cli("run '" + s.string() + "' --threads 2 --out '" + two.string() + "'");
       ASSERT_EQ(r2.exit_code, 0) << r2.err;

@@ -6,7 +6,7 @@
 set -uo pipefail
 exe=$1 src=$2
 command -v blender >/dev/null 2>&1 || { echo "blender not installed: skipped"; exit 77; }
-. "$src/tests/default_sample_run.sh"
+. "$src/tests/sample_run.sh"
 run_default_sample "$exe" "$src" '.solids = ["links", "assembly"] | .formats = ["stl", "stl-ascii", "glb", "obj"] | .figures = []'
 blender -b --factory-startup --python-exit-code 1 --python "$src/tests/export/blender_import.py" -- "$work/out" 2>&1 |
   grep -E "^(ok|FAIL)|Error|error" 

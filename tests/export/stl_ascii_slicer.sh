@@ -6,7 +6,7 @@
 # skips, without prusa-slicer or jq (scripts/setup installs both).
 set -uo pipefail
 exe=$1 src=$2
-. "$src/tests/default_sample_run.sh"
+. "$src/tests/sample_run.sh"
 require_tools prusa-slicer jq
 run_default_sample "$exe" "$src" '.solids = ["links", "assembly"] | .formats = ["stl-ascii"] | .figures = []'
 # One value of `prusa-slicer --info FILE`.

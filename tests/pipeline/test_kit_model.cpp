@@ -41,6 +41,14 @@ ModelOptions kit_allowing_support() {
   return o;
 }
 
+// "kit-link-N (needs support)" for each link that needs it, as the report names them.
+std::string named_links(const std::array<bool, 4>& needs) {
+  std::string named;
+  for (int i = 0; i < 4; ++i)
+    if (needs[std::size_t(i)]) named += (named.empty() ? "" : ", ") + ("kit-link-" + std::to_string(i + 1)) + " (needs support)";
+  return named;
+}
+
 // Both samples' kits, certified with the hardware turning free, each link printed alone on a face.
 // Where a link's keels meet in ridges rising less steeply than 45°, it needs support (PrusaSlicer
 // 2.5's auto supports agree, part for part: ctest slice_print): the default sample's links 1, 3
@@ -58,7 +66,6 @@ TEST_P(KitOfSample, TheHardwareTurnsFreeAndTheLinksNeedingSupportAreNamed) {
   EXPECT_GE(k.min_clearance_mm, 0.3);
   ASSERT_EQ(m.parts.size(), 4u);
   const std::array<bool, 4> needs = GetParam() == 0 ? std::array{true, false, true, true} : std::array{true, true, true, true};
-  std::string named;
   for (int i = 0; i < 4; ++i) {
     const core::Part& p = m.parts[std::size_t(i)];
     EXPECT_EQ(p.name, "kit-link-" + std::to_string(i + 1));
@@ -73,9 +80,8 @@ TEST_P(KitOfSample, TheHardwareTurnsFreeAndTheLinksNeedingSupportAreNamed) {
     EXPECT_EQ(a.parts.at(0).floating_islands, 0) << p.name;
     EXPECT_EQ(a.parts.at(0).overhang_over_bed_mm2, 0.0) << p.name;
     EXPECT_EQ(a.parts.at(0).fused_mm2 + a.parts.at(0).sag_mm2, 0.0) << p.name;
-    if (needs[std::size_t(i)]) named += (named.empty() ? "" : ", ") + p.name + " (needs support)";
   }
-  EXPECT_EQ(k.support_needed, named);
+  EXPECT_EQ(k.support_needed, named_links(needs));
   // ISO 4762 M3 through two bosses, three 0.5 mm washers and a 4 mm nut, two pitches beyond.
   ASSERT_EQ(k.bill_of_materials.size(), 3u);
   EXPECT_EQ(k.bill_of_materials[0].size, "M3");
@@ -97,10 +103,9 @@ TEST(KitModel, AKitNeedingSupportIsRefusedNamingItsLinks) {
   EXPECT_TRUE(k.full_turn);
   EXPECT_TRUE(refused.parts.empty());
   ASSERT_EQ(k.parts.size(), 4u) << "the analysis of each link stays in the report";
-  std::string named;
-  for (int i = 0; i < 4; ++i)
-    if (k.parts[std::size_t(i)].verdict != mesh::PrintVerdict::free)
-      named += (named.empty() ? "" : ", ") + ("kit-link-" + std::to_string(i + 1)) + " (needs support)";
+  std::array<bool, 4> needs{};
+  for (int i = 0; i < 4; ++i) needs[std::size_t(i)] = k.parts[std::size_t(i)].verdict != mesh::PrintVerdict::free;
+  const std::string named = named_links(needs);
   EXPECT_EQ(named, "kit-link-1 (needs support), kit-link-3 (needs support), kit-link-4 (needs support)");
   EXPECT_EQ(k.refusal, "not every link prints alone without support: " + named);
   EXPECT_EQ(k.support_needed, "");
